@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(sensepath VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the toolkit is benchmarked, and Debug builds are 10-50x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(BUILD_TESTING "Build the GoogleTest suites" ON)
+option(SENSEPATH_BUILD_BENCHMARKS "Build the Google Benchmark executables (make bench)" ON)
+option(SENSEPATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(SENSEPATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/SensepathHelpers.cmake)
+
+# Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete} -> core.
+add_subdirectory(core)
+add_subdirectory(dubins)
+add_subdirectory(linkage)
+add_subdirectory(discrete)
+add_subdirectory(experiments)
+
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+# Thin wrapper over CMake presets. `make demo` and `make test` install missing Debian
+# packages first (scripts/install-deps), so a fresh Debian 12 machine needs nothing else.
+JOBS ?= 2
+BUILD := build
+SENSEPATH := $(BUILD)/bin/sensepath
+
+.PHONY: all build deps demo test test-asan bench figures paper clean
+
+all: build
+
+deps:
+	@scripts/install-deps
+
+$(BUILD)/CMakeCache.txt:
+	cmake --preset release
+
+build: $(BUILD)/CMakeCache.txt
+	cmake --build --preset release -j $(JOBS)
+
+demo: deps build
+	$(SENSEPATH) demo --svg demo.svg
+
+test: deps build
+	ctest --preset release -j $(JOBS)
+
+build-asan/CMakeCache.txt:
+	cmake --preset asan
+
+test-asan: deps build-asan/CMakeCache.txt
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+bench: deps build
+	@experiments/bench/run-all $(BUILD)
+
+clean:
+	rm -rf $(BUILD) build-asan build-debug demo.svg

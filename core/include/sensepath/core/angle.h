@@ -1,0 +1,29 @@
+#pragma once
+// Angle helpers. Headings are radians, counter-clockwise from world +x (DESIGN.md "Frames").
+
+#include <cmath>
+#include <numbers>
+
+namespace sensepath {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+/// Wraps an angle to [0, 2*pi).
+inline double WrapTwoPi(double a) {
+  double w = std::fmod(a, kTwoPi);
+  if (w < 0.0) w += kTwoPi;
+  // fmod of a tiny negative number can round up to exactly 2*pi.
+  return w >= kTwoPi ? 0.0 : w;
+}
+
+/// Wraps an angle to (-pi, pi].
+inline double WrapPi(double a) {
+  double w = WrapTwoPi(a);
+  return w > kPi ? w - kTwoPi : w;
+}
+
+inline double Degrees(double rad) { return rad * 180.0 / kPi; }
+inline double Radians(double deg) { return deg * kPi / 180.0; }
+
+}  // namespace sensepath

@@ -1,0 +1,86 @@
+#pragma once
+// The Planner interface (DESIGN.md). Plan() is non-virtual: it validates the scenario, starts
+// the clock, calls the private DoPlan(), then re-flies the returned path along its whole length
+// to fill the sensing order and visits and to check the planner's own claim (as Drake's
+// SolverBase::Solve wraps DoSolve). Planners never throw for bad input or options: the result
+// says kInvalidInput with a message naming the field, so an experiment sweep never aborts.
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "sensepath/core/plan_result.h"
+#include "sensepath/core/scenario.h"
+
+namespace sensepath {
+
+/// Thesis default step (§4.2.1): 400 ft at R_t = 1700 ft, dpsi = dS / R_t = 0.235 rad.
+inline constexpr double kDefaultStepRad = 400.0 / 1700.0;
+
+/// Request-level options shared by every planner; planner-specific ones are bound when the
+/// planner is built (PlannerRegistry::Create).
+struct PlanOptions {
+  uint64_t seed = 1;            ///< every random choice flows from it
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  int64_t node_limit = 0;       ///< tree nodes alive at once; 0 = none
+  double memory_limit_mb = 0;   ///< node memory; 0 = none
+  double step_rad = kDefaultStepRad;  ///< discrete-step size dpsi = dS / R_t (§3.1.2)
+  bool record_trace = false;    ///< optimizers keep every evaluated point
+
+  /// dS in scenario length units.
+  double step_length(double turn_radius) const { return step_rad * turn_radius; }
+  /// Throws InputError naming the field.
+  void Validate() const;
+};
+
+/// Time and size limits as seen from inside a planner (cf. OMPL's PlannerTerminationCondition).
+class Budget {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit Budget(const PlanOptions& options);
+
+  double elapsed_s() const;
+  /// Reads the clock only every 256th call so hot loops can ask freely.
+  bool TimeUp();
+  bool TimeUpNow() const;
+  bool NodesExceeded(int64_t live_nodes, int64_t bytes_per_node) const;
+  /// Marks "the best result so far was found now" (stats.time_to_best_s).
+  void MarkBest() { best_at_s_ = elapsed_s(); }
+  double best_at_s() const { return best_at_s_; }
+
+ private:
+  Clock::time_point start_;
+  double limit_s_;
+  int64_t node_limit_;
+  double memory_limit_bytes_;
+  unsigned calls_ = 0;
+  bool time_up_ = false;
+  double best_at_s_ = 0.0;
+};
+
+class Planner {
+ public:
+  explicit Planner(std::string name) : name_(std::move(name)) {}
+  virtual ~Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  const std::string& name() const { return name_; }
+
+  /// Plans a path that senses every target of `scenario`. Never throws.
+  PlanResult Plan(const Scenario& scenario, const PlanOptions& options = {}) const;
+
+ private:
+  /// Returns path, status, message, stats and details; Plan() fills the rest.
+  virtual PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
+                            Budget& budget) const = 0;
+
+  std::string name_;
+};
+
+/// Re-flies `path` on `scenario` (continuous sensing) and fills result.order, result.visits,
+/// result.senses_all, result.length and result.turn_radius.
+void FillFromPath(const Scenario& scenario, PlanResult& result);
+
+}  // namespace sensepath

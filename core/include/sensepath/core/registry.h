@@ -1,0 +1,63 @@
+#pragma once
+// Planners are built by name with key=value options. Each component registers its own planners
+// with an explicit function (RegisterDiscretePlanners, ...), so no static-initialisation tricks
+// are needed and tests can build a registry holding exactly what they test.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sensepath/core/error.h"
+#include "sensepath/core/options.h"
+#include "sensepath/core/planner.h"
+
+namespace sensepath {
+
+class PlannerRegistry {
+ public:
+  struct Entry {
+    std::string name;
+    std::string description;  ///< one line
+    std::function<std::unique_ptr<Planner>(const KeyValues&)> create;
+    std::function<std::vector<OptionInfo>()> describe;
+  };
+
+  /// Registers PlannerT, constructed as PlannerT(name, options). PlannerT::Options must have
+  /// Declare(OptionSet&) and IsValid(std::string*). `defaults` lets two names share a class
+  /// with different presets (lrta / nilrta).
+  template <class PlannerT>
+  void Add(const std::string& name, const std::string& description,
+           typename PlannerT::Options defaults = {}) {
+    using Options = typename PlannerT::Options;
+    AddEntry(Entry{
+        name, description,
+        [name, defaults](const KeyValues& kv) -> std::unique_ptr<Planner> {
+          Options options = defaults;
+          OptionSet set;
+          options.Declare(set);
+          set.Apply(kv, name);
+          std::string error;
+          if (!options.IsValid(&error)) throw InputError(name + ": " + error);
+          return std::make_unique<PlannerT>(name, options);
+        },
+        [defaults]() {
+          Options options = defaults;
+          OptionSet set;
+          options.Declare(set);
+          return set.Describe();
+        }});
+  }
+
+  /// Throws InputError for an unknown name ("unknown planner 'x' (known: ...)") or bad option.
+  std::unique_ptr<Planner> Create(const std::string& name, const KeyValues& options = {}) const;
+  const Entry* Find(const std::string& name) const;
+  const std::vector<Entry>& entries() const { return entries_; }
+  std::vector<std::string> names() const;
+
+ private:
+  void AddEntry(Entry entry);
+  std::vector<Entry> entries_;
+};
+
+}  // namespace sensepath

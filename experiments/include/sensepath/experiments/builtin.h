@@ -1,0 +1,17 @@
+#pragma once
+// What the command line and the experiment runner see: every registered planner, and the
+// built-in demo scenario.
+
+#include "sensepath/core/registry.h"
+#include "sensepath/core/scenario.h"
+
+namespace sensepath::experiments {
+
+/// A registry holding every planner of every component.
+PlannerRegistry BuiltinRegistry();
+
+/// The built-in three-target scenario of `sensepath demo`: thesis vehicle and footprint,
+/// targets and start inside the 2.35 R_t square world of §4.1.1.
+Scenario DemoScenario();
+
+}  // namespace sensepath::experiments

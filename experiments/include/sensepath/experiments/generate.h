@@ -1,0 +1,27 @@
+#pragma once
+// Seeded scenario sets of the thesis distribution (§4.1.1): targets and start position uniform
+// in a 2.35 R_t x 2.35 R_t square, heading uniform. The stream is built from std::mt19937_64's
+// raw output (fully specified by the standard), never from std::uniform_real_distribution
+// (implementation-defined), so the same seed gives the same scenarios on any machine.
+
+#include <cstdint>
+#include <vector>
+
+#include "sensepath/core/scenario.h"
+
+namespace sensepath::experiments {
+
+struct GenerateOptions {
+  int targets = 3;
+  int count = 1;
+  uint64_t seed = 1;
+  double world_rt = 2.35;        ///< side of the square world in turn radii
+  Vehicle vehicle;               ///< thesis defaults
+  Footprint sensor = Footprint::Thesis();
+};
+
+/// Scenario k is a function of (seed, k) only, so any slice of a set can be regenerated.
+std::vector<Scenario> GenerateScenarios(const GenerateOptions& options);
+Scenario GenerateScenario(const GenerateOptions& options, int index);
+
+}  // namespace sensepath::experiments

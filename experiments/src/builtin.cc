@@ -1,0 +1,21 @@
+#include "sensepath/experiments/builtin.h"
+
+#include "sensepath/discrete/register.h"
+
+namespace sensepath::experiments {
+
+PlannerRegistry BuiltinRegistry() {
+  PlannerRegistry registry;
+  discrete::RegisterDiscretePlanners(registry);
+  return registry;
+}
+
+Scenario DemoScenario() {
+  Scenario s;
+  s.id = "demo";
+  s.start = {300.0, 500.0, 0.35};
+  s.targets = {{2600.0, 1900.0}, {3400.0, 800.0}, {1700.0, 3300.0}};
+  return s;
+}
+
+}  // namespace sensepath::experiments

@@ -1,0 +1,42 @@
+#pragma once
+// One function per verb of the `sensepath` command line. Each adds its CLI11 subcommand and
+// returns the code to run once the command line has been parsed; the code returns the exit
+// status (0 success, 1 a result that is not valid, 2 bad input) and may throw InputError,
+// which main() prints as one line.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "sensepath/core/planner.h"
+
+namespace sensepath::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command AddPlanCommand(CLI::App& parent);
+Command AddVerifyCommand(CLI::App& parent);
+Command AddPlannersCommand(CLI::App& parent);
+Command AddDemoCommand(CLI::App& parent);
+
+/// --step-rad / --step / --seed / --time-limit / --node-limit, shared by the verbs that plan.
+struct PlanFlags {
+  double step_rad = 0.0;
+  double step_ft = 0.0;
+  uint64_t seed = 1;
+  double time_limit_s = 0.0;
+  int64_t node_limit = 0;
+  double memory_limit_mb = 0.0;
+  CLI::Option* step_rad_flag = nullptr;
+  CLI::Option* step_ft_flag = nullptr;
+  CLI::Option* time_limit_flag = nullptr;
+
+  void AddTo(CLI::App& app);
+  /// Resolves the step against the scenario's turn radius; throws InputError on bad values.
+  PlanOptions Resolve(double turn_radius) const;
+};
+
+}  // namespace sensepath::cli

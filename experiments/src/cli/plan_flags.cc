@@ -1,0 +1,45 @@
+#include <cmath>
+
+#include "commands.h"
+#include "sensepath/core/error.h"
+
+namespace sensepath::cli {
+
+void PlanFlags::AddTo(CLI::App& app) {
+  step_rad_flag = app.add_option("--step-rad", step_rad,
+                             "Discrete step as heading change dpsi = dS/Rt, rad (default 0.2353)");
+  step_ft_flag = app.add_option("--step", step_ft, "Discrete step dS in scenario units (default 400 ft)");
+  step_rad_flag->excludes(step_ft_flag);
+  step_ft_flag->excludes(step_rad_flag);
+  app.add_option("--seed", seed, "Seed of every random choice")->capture_default_str();
+  time_limit_flag = app.add_option("--time-limit", time_limit_s, "Wall-time limit per plan, s (default none)");
+  app.add_option("--node-limit", node_limit, "Limit on tree nodes alive at once (default none)");
+  app.add_option("--memory-limit", memory_limit_mb, "Limit on tree node memory, MiB (default none)");
+}
+
+PlanOptions PlanFlags::Resolve(double turn_radius) const {
+  PlanOptions o;
+  o.seed = seed;
+  if (step_rad_flag->count() > 0) {
+    if (!std::isfinite(step_rad) || step_rad <= 0.0)
+      throw InputError("--step-rad must be a positive number");
+    o.step_rad = step_rad;
+  }
+  if (step_ft_flag->count() > 0) {
+    if (!std::isfinite(step_ft) || step_ft <= 0.0) throw InputError("--step must be a positive number");
+    o.step_rad = step_ft / turn_radius;
+  }
+  if (time_limit_flag->count() > 0) {
+    if (!(time_limit_s > 0.0)) throw InputError("--time-limit must be positive");
+    o.time_limit_s = time_limit_s;
+  }
+  if (node_limit < 0) throw InputError("--node-limit must be non-negative");
+  o.node_limit = node_limit;
+  if (!(memory_limit_mb >= 0.0) || !std::isfinite(memory_limit_mb))
+    throw InputError("--memory-limit must be non-negative");
+  o.memory_limit_mb = memory_limit_mb;
+  o.Validate();
+  return o;
+}
+
+}  // namespace sensepath::cli

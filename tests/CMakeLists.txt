@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc)
+target_include_directories(sensepath_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sensepath_test_support PUBLIC sensepath::experiments)
+
+sensepath_add_test(core_test
+  SOURCES core/angle_test.cc core/footprint_test.cc core/path_test.cc core/sense_test.cc
+          core/scenario_test.cc core/options_test.cc core/plan_result_test.cc
+  LIBS sensepath::core sensepath_test_support)
+
+sensepath_add_test(discrete_test
+  SOURCES discrete/tree_test.cc discrete/potential_single_test.cc
+  LIBS sensepath::discrete sensepath_test_support)
+
+sensepath_add_test(experiments_test
+  SOURCES experiments/registry_test.cc experiments/svg_test.cc
+  LIBS sensepath::experiments sensepath_test_support)
+
+# End-to-end tests of the command line: they run build/bin/sensepath.
+sensepath_add_test(cli_test
+  SOURCES cli/cli_test.cc
+  LIBS sensepath::experiments sensepath_test_support)
+add_dependencies(cli_test sensepath)

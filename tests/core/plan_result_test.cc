@@ -1,0 +1,54 @@
+#include "sensepath/core/plan_result.h"
+
+#include <gtest/gtest.h>
+
+#include "sensepath/core/error.h"
+
+namespace sensepath {
+namespace {
+
+TEST(PlanResult, JsonRoundTripFollowsSchema) {
+  PlanResult r;
+  r.planner = "x";
+  r.status = PlanStatus::kTimeLimit;
+  r.path = Path({1, 2, 1.2}, 1700);
+  r.path.Append(SegmentKind::kLeft, 300);
+  r.path.Append(SegmentKind::kStraight, 300);
+  r.length = 600;
+  r.turn_radius = 1700;
+  r.order = {1, 0};
+  r.visits = {{1, 10, 10 / 394.0}, {0, 500, 500 / 394.0}};
+  const auto j = ToJson(r);
+  EXPECT_EQ(j["schema"], "sensepath.plan/1");
+  EXPECT_EQ(j["status"], "time_limit");
+  EXPECT_EQ(j["segments"][0]["kind"], "L");
+  EXPECT_EQ(j["segments"][1]["length"], 300.0);
+  EXPECT_DOUBLE_EQ(j["length_rt"].get<double>(), 600.0 / 1700);
+  for (const char* k : {"wall_s", "time_to_best_s", "evaluations", "nodes_expanded", "peak_nodes", "iterations"})
+    EXPECT_TRUE(j["stats"].contains(k)) << k;
+  const PlanResult back = PlanResultFromJson(j);
+  EXPECT_EQ(back.status, PlanStatus::kTimeLimit);
+  EXPECT_EQ(back.path.segments().size(), 2u);
+  EXPECT_EQ(back.order, r.order);
+  EXPECT_EQ(back.visits[1].s, 500);
+}
+
+TEST(PlanResult, RejectsBadPlans) {
+  PlanResult r;
+  r.turn_radius = 1700;
+  r.path = Path({0, 0, 0}, 1700);
+  auto j = ToJson(r);
+  j["segments"] = {{{"kind", "X"}, {"length", 1}}};
+  EXPECT_THROW(PlanResultFromJson(j), InputError);
+  j["segments"] = {{{"kind", "L"}, {"length", -1}}};
+  EXPECT_THROW(PlanResultFromJson(j), InputError);
+  j = ToJson(r);
+  j["schema"] = "other";
+  EXPECT_THROW(PlanResultFromJson(j), InputError);
+  j = ToJson(r);
+  j["status"] = "weird";
+  EXPECT_THROW(PlanResultFromJson(j), InputError);
+}
+
+}  // namespace
+}  // namespace sensepath

@@ -1,4 +1,3 @@
-# sensepath::linkage — filled by its own issue; an interface target so the layout of DESIGN.md holds.
-add_library(sensepath_linkage INTERFACE)
-add_library(sensepath::linkage ALIAS sensepath_linkage)
-target_link_libraries(sensepath_linkage INTERFACE sensepath::core)
+sensepath_add_library(linkage
+  SOURCES src/linkage_segment.cc src/linkage_string.cc
+  PUBLIC_DEPS sensepath::core)

@@ -23,3 +23,7 @@ sensepath_add_test(cli_test
   SOURCES cli/cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
+
+sensepath_add_test(linkage_test
+  SOURCES linkage/linkage_segment_test.cc
+  LIBS sensepath::linkage sensepath_test_support)

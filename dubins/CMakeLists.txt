@@ -1,4 +1,10 @@
-# sensepath::dubins — filled by its own issue; an interface target so the layout of DESIGN.md holds.
-add_library(sensepath_dubins INTERFACE)
-add_library(sensepath::dubins ALIAS sensepath_dubins)
-target_link_libraries(sensepath_dubins INTERFACE sensepath::core)
+# sensepath::dubins: Dubins paths, optimal attack heading, Dubins strings and the
+# constrained-end optimizers (thesis §1.2.2, ch. 2).
+find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+sensepath_add_library(dubins
+  SOURCES src/dubins_path.cc
+  PUBLIC_DEPS sensepath::core
+  PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads)

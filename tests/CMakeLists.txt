@@ -18,6 +18,15 @@ sensepath_add_test(experiments_test
   SOURCES experiments/registry_test.cc experiments/svg_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
+# OMPL is the Dubins oracle. Only libompl itself is linked (OMPL_LIBRARIES also lists Boost
+# development libraries that libompl already depends on at run time).
+find_package(ompl REQUIRED)
+list(GET OMPL_LIBRARIES 0 SENSEPATH_OMPL_LIBRARY)
+sensepath_add_test(dubins_test
+  SOURCES dubins/dubins_path_test.cc
+  LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
+target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
+
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
   SOURCES cli/cli_test.cc

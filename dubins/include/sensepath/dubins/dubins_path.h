@@ -1,0 +1,73 @@
+#pragma once
+// Dubins paths (thesis §1.2.2; L. E. Dubins 1957): the shortest path of bounded curvature between
+// two poses is a turn-straight-turn (CSC) or turn-turn-turn (CCC) path with every turn at the
+// minimum radius rho. There are six words: LSL, RSR, LSR, RSL, RLR, LRL.
+//
+// Two entry points:
+//   * DubinsShortestLength(): the length only, the hot kernel of the constrained-end
+//     optimizers. No allocation, two sincos pairs (or none with DubinsEndpoint), square roots
+//     for the two same-side CSC words, one atan2 only for a mixed CSC word whose straight alone
+//     is shorter than the best so far, one acos and atan2 only for a CCC word that can still win.
+//   * DubinsShortest() / DubinsAllWords(): the words with their three segment lengths, for
+//     paths, `sensepath dubins --all` and the tests.
+// Lengths are exact up to rounding; angles within 1e-9 rad of a full turn are taken as zero (a
+// shortest path never makes a full loop), so near-degenerate inputs never add a spurious 2*pi.
+
+#include <array>
+#include <string>
+
+#include "sensepath/core/path.h"
+#include "sensepath/core/pose.h"
+
+namespace sensepath::dubins {
+
+enum class Word : int { kLSL = 0, kRSR = 1, kLSR = 2, kRSL = 3, kRLR = 4, kLRL = 5 };
+inline constexpr int kWordCount = 6;
+inline constexpr std::array<Word, kWordCount> kAllWords = {Word::kLSL, Word::kRSR, Word::kLSR,
+                                                           Word::kRSL, Word::kRLR, Word::kLRL};
+
+/// "LSL", "RSR", ...
+const char* ToString(Word word);
+/// The three segment kinds of a word.
+std::array<SegmentKind, 3> Kinds(Word word);
+
+/// One Dubins word between two poses. Segment lengths are in units of rho (for a turn, the
+/// angle turned in radians); `feasible` is false when the word does not exist for the pair.
+struct DubinsPath {
+  Word word = Word::kLSL;
+  bool feasible = false;
+  std::array<double, 3> t{};  ///< normalised segment lengths
+  double rho = 1.0;
+
+  double normalized_length() const { return t[0] + t[1] + t[2]; }
+  double length() const { return rho * normalized_length(); }
+  /// The path flown from `start` as core segments (zero-length segments dropped).
+  Path ToPath(const Pose& start) const;
+};
+
+/// A pose with its heading's cosine and sine precomputed, so loops over fixed heading grids
+/// (the global search of §2.2.1) need no trigonometry at all.
+struct DubinsEndpoint {
+  double x = 0.0, y = 0.0;
+  double c = 1.0, s = 0.0;  ///< cos(heading), sin(heading)
+  double heading = 0.0;     ///< radians, any value (only differences are used)
+
+  DubinsEndpoint() = default;
+  explicit DubinsEndpoint(const Pose& pose);
+  DubinsEndpoint(double px, double py, double heading_rad);
+};
+
+/// Length of the shortest Dubins path from `from` to `to` at radius `rho` (> 0).
+double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho);
+double DubinsShortestLength(const Pose& from, const Pose& to, double rho);
+
+/// The shortest word with its segments (the word DubinsShortestLength picks).
+DubinsPath DubinsShortest(const Pose& from, const Pose& to, double rho);
+
+/// All six words (in kAllWords order); infeasible words have feasible == false.
+std::array<DubinsPath, kWordCount> DubinsAllWords(const Pose& from, const Pose& to, double rho);
+
+/// One word, or feasible == false.
+DubinsPath DubinsWord(Word word, const Pose& from, const Pose& to, double rho);
+
+}  // namespace sensepath::dubins

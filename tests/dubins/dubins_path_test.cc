@@ -1,0 +1,203 @@
+// Dubins paths: OMPL as an oracle on random pairs, closed-form cases for every word, and the
+// degenerate cases of issue 3.
+#include "sensepath/dubins/dubins_path.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <random>
+#include <sstream>
+
+#include "sensepath/core/angle.h"
+
+namespace sensepath::dubins {
+namespace {
+
+constexpr double kRho = 1700.0;
+
+// End-pose error of `path` flown from `from`, against `to`: position in rho, heading in rad.
+double EndError(const Path& path, const Pose& to) {
+  const Pose e = path.end();
+  const double dpos = std::hypot(e.x - to.x, e.y - to.y) / path.turn_radius();
+  const double dh = std::abs(WrapPi(e.heading - to.heading));
+  return std::max(dpos, dh);
+}
+
+Path OmplPath(const ompl::base::DubinsStateSpace::DubinsPath& op, const Pose& from, double rho) {
+  Path path(from, rho);
+  for (int i = 0; i < 3; ++i) {
+    const auto type = op.type_[i];
+    const SegmentKind kind = type == ompl::base::DubinsStateSpace::DUBINS_LEFT    ? SegmentKind::kLeft
+                             : type == ompl::base::DubinsStateSpace::DUBINS_RIGHT ? SegmentKind::kRight
+                                                                                  : SegmentKind::kStraight;
+    path.Append(kind, op.length_[i] * rho);
+  }
+  return path;
+}
+
+TEST(DubinsPath, AgreesWithOmplOn100000RandomPairs) {
+  auto space = std::make_shared<ompl::base::DubinsStateSpace>(kRho);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space);
+  std::mt19937_64 rng(20031);
+  std::uniform_real_distribution<double> pos(-4.0 * kRho, 4.0 * kRho), ang(-kPi, kPi);
+  int agree = 0;
+  std::vector<std::string> ompl_wrong;
+  for (int k = 0; k < 100000; ++k) {
+    const Pose from{pos(rng), pos(rng), ang(rng)}, to{pos(rng), pos(rng), ang(rng)};
+    a->setXY(from.x, from.y);
+    a->setYaw(from.heading);
+    b->setXY(to.x, to.y);
+    b->setYaw(to.heading);
+    const double theirs = space->distance(a.get(), b.get());
+    const double ours = DubinsShortestLength(from, to, kRho);
+    const DubinsPath best = DubinsShortest(from, to, kRho);
+    ASSERT_NEAR(best.length(), ours, 1e-9 * ours) << k;
+    ASSERT_LT(EndError(best.ToPath(from), to), 1e-7) << k;
+    double min_all = 1e300;
+    for (const DubinsPath& w : DubinsAllWords(from, to, kRho))
+      if (w.feasible) min_all = std::min(min_all, w.length());
+    ASSERT_NEAR(min_all, ours, 1e-9 * ours) << k;
+    if (std::abs(ours - theirs) <= 1e-9 * std::max(theirs, kRho)) {
+      ++agree;
+      continue;
+    }
+    // Disagreement: both paths are flown independently. Ours must reach the goal and be the
+    // shorter; then OMPL's answer is wrong (too long, or its path misses the goal).
+    const Path op = OmplPath(space->dubins(a.get(), b.get()), from, kRho);
+    const bool ompl_reaches = EndError(op, to) < 1e-6;
+    ASSERT_TRUE(!ompl_reaches || ours < theirs)
+        << "pair " << k << ": ours " << ours << " OMPL " << theirs << " (OMPL's path reaches)";
+    std::ostringstream name;
+    name.precision(17);
+    name << "pair " << k << " (" << from.x << "," << from.y << "," << from.heading << ") -> ("
+         << to.x << "," << to.y << "," << to.heading << "): ours " << ours << " " << ToString(best.word)
+         << ", OMPL " << theirs << (ompl_reaches ? " (longer)" : " (does not reach)");
+    ompl_wrong.push_back(name.str());
+  }
+  std::cout << "[ oracle   ] " << agree << " of 100000 pairs agree with OMPL to 1e-9; OMPL wrong on "
+            << ompl_wrong.size() << "\n";
+  for (size_t i = 0; i < ompl_wrong.size() && i < 5; ++i) std::cout << "    " << ompl_wrong[i] << "\n";
+  EXPECT_GE(agree, 99000);
+}
+
+// Flies a word from known segment lengths, then asks the word's formula to recover them.
+TEST(DubinsPath, EveryWordRecoversItsOwnSegments) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> arc(0.05, kTwoPi - 0.05), straight(0.0, 6.0),
+      middle(kPi + 0.05, kTwoPi - 0.05), ang(-kPi, kPi), pos(-3.0 * kRho, 3.0 * kRho);
+  for (Word w : kAllWords) {
+    const bool ccc = w == Word::kRLR || w == Word::kLRL;
+    for (int k = 0; k < 2000; ++k) {
+      const std::array<double, 3> t = {arc(rng), ccc ? middle(rng) : straight(rng), arc(rng)};
+      const Pose from{pos(rng), pos(rng), ang(rng)};
+      DubinsPath truth;
+      truth.word = w;
+      truth.feasible = true;
+      truth.rho = kRho;
+      truth.t = t;
+      const Pose to = truth.ToPath(from).end();
+      const DubinsPath got = DubinsWord(w, from, to, kRho);
+      ASSERT_TRUE(got.feasible) << ToString(w) << " " << k;
+      for (int i = 0; i < 3; ++i) ASSERT_NEAR(got.t[i], t[i], 1e-8) << ToString(w) << " " << k << " " << i;
+      // The shortest is never longer than this word, and reaches the goal.
+      const DubinsPath best = DubinsShortest(from, to, kRho);
+      ASSERT_LE(best.length(), truth.length() * (1 + 1e-12));
+      ASSERT_LT(EndError(best.ToPath(from), to), 1e-7);
+    }
+  }
+}
+
+TEST(DubinsPath, ClosedFormCases) {
+  const double r = kRho, s = 5.0 * kRho;
+  // Straight ahead: the length is the distance; the word is a same-side CSC with no turns.
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0.3}, Pose{1e4 * std::cos(0.3), 1e4 * std::sin(0.3), 0.3}, r), 1e4, 1e-8);
+  // U-turns to the left and right with a straight between: pi r + s.
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{0, 2 * r + s, kPi}, r), kPi * r + s, 1e-8);
+  EXPECT_EQ(DubinsShortest(Pose{0, 0, 0}, Pose{0, 2 * r + s, kPi}, r).word, Word::kLSL);
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{0, -2 * r - s, kPi}, r), kPi * r + s, 1e-8);
+  EXPECT_EQ(DubinsShortest(Pose{0, 0, 0}, Pose{0, -2 * r - s, kPi}, r).word, Word::kRSR);
+  // Quarter turn, straight, quarter turn the other way (a lane change): pi r + s.
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{2 * r, 2 * r + s, 0}, r), kPi * r + s, 1e-8);
+  EXPECT_EQ(DubinsShortest(Pose{0, 0, 0}, Pose{2 * r, 2 * r + s, 0}, r).word, Word::kLSR);
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{2 * r, -2 * r - s, 0}, r), kPi * r + s, 1e-8);
+  EXPECT_EQ(DubinsShortest(Pose{0, 0, 0}, Pose{2 * r, -2 * r - s, 0}, r).word, Word::kRSL);
+  // A pure arc of angle a: length a r.
+  for (double a : {0.1, 1.0, 2.0, 3.0}) {
+    EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{r * std::sin(a), r * (1 - std::cos(a)), a}, r), a * r, 1e-7) << a;
+    EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, 0}, Pose{r * std::sin(a), -r * (1 - std::cos(a)), -a}, r), a * r, 1e-7) << a;
+  }
+  // Turning on the spot is impossible: the same point with the heading reversed is a CCC of
+  // length (2 pi - 2 asin(1/4)) + 2 (pi/2 + asin(1/4))... checked against the word formula.
+  const Pose o{0, 0, 0}, back{0, 0, kPi};
+  const DubinsPath turn = DubinsShortest(o, back, r);
+  EXPECT_LT(EndError(turn.ToPath(o), back), 1e-9);
+  // RLR/LRL: a goal just behind with the heading reversed is reached by three turns.
+  const DubinsPath ccc = DubinsShortest(Pose{0, 0, kPi / 2}, Pose{0.5 * r, 0, -kPi / 2}, r);
+  EXPECT_TRUE(ccc.word == Word::kRLR || ccc.word == Word::kLRL) << ToString(ccc.word);
+  EXPECT_GT(ccc.t[1], kPi);
+}
+
+TEST(DubinsPath, DegenerateCases) {
+  const double r = kRho;
+  // Coincident poses: zero, whatever the heading's representation.
+  for (double h : {0.0, kPi, -kPi, kTwoPi, 1e-17, -1e-17, 3 * kPi})
+    EXPECT_NEAR(DubinsShortestLength(Pose{5, 7, h}, Pose{5, 7, h}, r), 0.0, 1e-9) << h;
+  // +-pi are the same heading, and so are h and h + 2 pi.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> pos(-3 * r, 3 * r), ang(-kPi, kPi);
+  for (int k = 0; k < 2000; ++k) {
+    const Pose a{pos(rng), pos(rng), ang(rng)}, b{pos(rng), pos(rng), ang(rng)};
+    const double l = DubinsShortestLength(a, b, r);
+    EXPECT_NEAR(DubinsShortestLength(Pose{a.x, a.y, a.heading + kTwoPi}, Pose{b.x, b.y, b.heading - kTwoPi}, r), l, 1e-8 * l);
+  }
+  EXPECT_NEAR(DubinsShortestLength(Pose{0, 0, kPi}, Pose{-1000, 0, -kPi}, r), 1000, 1e-9);
+  // Collinear, goal straight behind with the same heading: a loop is needed, never zero or NaN.
+  for (double d : {0.0, 1e-9, 1.0, 100.0, 3.99 * r, 4.0 * r, 4.01 * r, 10 * r}) {
+    const Pose from{0, 0, 0}, to{-d, 0, 0};
+    const DubinsPath p = DubinsShortest(from, to, r);
+    EXPECT_TRUE(std::isfinite(p.length())) << d;
+    EXPECT_LT(EndError(p.ToPath(from), to), 1e-7) << d;
+    if (d > 1e-6 * r) {
+      EXPECT_GT(p.length(), d);
+    }
+  }
+  // The CCC / CSC switch where the end-circle distance crosses 4 rho: no NaN, no spurious jump
+  // (the length has a square-root singularity there, so a 1e-3 ft step may move it by a few
+  // ft, never by a loop of 2 pi rho), the path always reaches the goal.
+  double prev = -1;
+  for (int k = -200; k <= 200; ++k) {
+    const double x = 4.0 * r + k * 1e-3;
+    const Pose from{0, 0, kPi / 2}, to{x - 2 * r, 0, -kPi / 2};  // right circles 4 rho apart at k = 0
+    const DubinsPath p = DubinsShortest(from, to, r);
+    ASSERT_TRUE(std::isfinite(p.length())) << k;
+    ASSERT_LT(EndError(p.ToPath(from), to), 1e-7) << k;
+    ASSERT_NEAR(p.length(), DubinsShortestLength(from, to, r), 1e-9 * p.length());
+    if (prev >= 0) {
+      EXPECT_NEAR(p.length(), prev, 10.0) << k;
+    }
+    prev = p.length();
+  }
+  // Zero straights: goal on the start's left circle with the tangent heading.
+  for (double a = 0.25; a < kTwoPi; a += 0.25) {
+    const Pose to{r * std::sin(a), r * (1 - std::cos(a)), a};
+    const DubinsPath p = DubinsShortest(Pose{}, to, r);
+    EXPECT_LT(EndError(p.ToPath(Pose{}), to), 1e-7) << a;
+    EXPECT_LE(p.length(), a * r + 1e-7) << a;
+  }
+  // Infeasible words say so, the others are finite.
+  // (The mixed words need end circles at least 2 rho apart; here they are 10 ft apart.)
+  const auto all = DubinsAllWords(Pose{0, 0, 0}, Pose{10, 0, kPi}, r);
+  EXPECT_FALSE(all[static_cast<int>(Word::kLSR)].feasible);
+  EXPECT_FALSE(all[static_cast<int>(Word::kRSL)].feasible);
+  EXPECT_TRUE(all[static_cast<int>(Word::kLSL)].feasible);
+  EXPECT_TRUE(std::isfinite(all[static_cast<int>(Word::kLSL)].length()));
+  const auto straight = DubinsAllWords(Pose{0, 0, 0}, Pose{10, 0, 0}, r);
+  EXPECT_NEAR(straight[static_cast<int>(Word::kLSL)].length(), 10, 1e-9);
+  EXPECT_NEAR(straight[static_cast<int>(Word::kRSR)].length(), 10, 1e-9);
+}
+
+}  // namespace
+}  // namespace sensepath::dubins

@@ -6,7 +6,7 @@ sensepath_add_library(experiments
 
 add_executable(sensepath
   src/cli/main.cc src/cli/plan_flags.cc src/cli/plan.cc src/cli/verify.cc src/cli/planners.cc
-  src/cli/demo.cc)
+  src/cli/demo.cc src/cli/dubins.cc)
 target_link_libraries(sensepath PRIVATE sensepath::experiments CLI11::CLI11)
 
 if(SENSEPATH_BUILD_BENCHMARKS)

@@ -47,7 +47,10 @@ Path RelaxedPath::ToPath(const Pose& start) const {
 }
 
 std::string RelaxedPath::word() const {
-  return {static_cast<char>(kinds[0]), static_cast<char>(kinds[1])};
+  std::string w = "CC";
+  w[0] = static_cast<char>(kinds[0]);
+  w[1] = static_cast<char>(kinds[1]);
+  return w;
 }
 
 RelaxedPath ShortestToPoint(const DubinsEndpoint& from, const Eigen::Vector2d& target,

@@ -1,12 +1,14 @@
 #include "sensepath/experiments/builtin.h"
 
 #include "sensepath/discrete/register.h"
+#include "sensepath/dubins/register.h"
 
 namespace sensepath::experiments {
 
 PlannerRegistry BuiltinRegistry() {
   PlannerRegistry registry;
   discrete::RegisterDiscretePlanners(registry);
+  dubins::RegisterDubinsPlanners(registry);
   return registry;
 }
 

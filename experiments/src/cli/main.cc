@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every verb");
   std::vector<sensepath::cli::Command> commands = {
       sensepath::cli::AddDemoCommand(app),
+      sensepath::cli::AddDubinsCommand(app),
       sensepath::cli::AddPlanCommand(app),
       sensepath::cli::AddPlannersCommand(app),
       sensepath::cli::AddVerifyCommand(app),

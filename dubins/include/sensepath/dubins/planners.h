@@ -1,0 +1,127 @@
+#pragma once
+// The constrained-end planners (thesis §2.2): Dubins strings through the targets, the free
+// variables the headings into the first n - 1 targets (the last is the optimal attack heading).
+// Every planner searches all n! orders, or the one given by `order=2,0,1`, and reports the
+// string order and headings it chose in details ("order", "headings"), the evaluations of the
+// heading objective in stats.evaluations, the method's iterations in stats.iterations.
+//
+//   dubins-global            §2.2.1  every heading on a grid of `resolution_deg`: n! p^(n-1)
+//                                    strings, on std::threads, from cached segment tables
+//   dubins-bracket           §2.2.2  Fig. 2.4: coarse grid, recentre, shrink interval and step
+//   dubins-bracket-boundary  §2.2.2  Fig. 2.5: halve the interval, evaluate only its bounds
+//   dubins-parabola          §2.2.2  parabola through three points, its vertex the next guess
+//   dubins-reduced           §2.2.3  psi_1 free (bracketing), later headings by attack heading
+//   dubins-nlopt             §2.2.4  any NLopt algorithm by name, then a local polish
+//   dubins-ipopt             §2.2.4  Ipopt, finite-difference gradients, from a coarse grid
+
+#include <string>
+#include <vector>
+
+#include "sensepath/core/options.h"
+#include "sensepath/core/planner.h"
+#include "sensepath/dubins/dubins_string.h"
+#include "sensepath/dubins/search.h"
+
+namespace sensepath::dubins {
+
+/// The orders a planner searches: all n! (lexicographic) or the one of `order`.
+std::vector<std::vector<int>> OrdersToSearch(const std::string& order, int n);
+
+struct GlobalOptions {
+  double resolution_deg = 1.0;  ///< grid step per heading; p = round(360 / resolution_deg)
+  int threads = 0;              ///< 0 = std::thread::hardware_concurrency()
+  std::string order;            ///< "" = all n! orders
+
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+  int points() const;
+};
+
+class GlobalPlanner : public Planner {
+ public:
+  using Options = GlobalOptions;
+  GlobalPlanner(std::string name, Options options)
+      : Planner(std::move(name)), options_(std::move(options)) {}
+
+ private:
+  PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
+                    Budget& budget) const override;
+  Options options_;
+};
+
+/// Options common to the generic-search planners.
+struct BracketPlannerOptions {
+  double initial_step_deg = 10.0;
+  double step_factor = 0.2;
+  double min_step_deg = 1e-4;
+  int max_iterations = 60;
+  std::string order;
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+struct BoundaryPlannerOptions {
+  double initial_step_deg = 10.0;
+  double min_step_deg = 1e-4;
+  int max_iterations = 60;
+  std::string order;
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+struct ParabolaPlannerOptions {
+  double initial_step_deg = 10.0;
+  double x_tol_deg = 1e-4;
+  int max_iterations = 100;
+  int max_sweeps = 20;
+  std::string order;
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+struct NloptPlannerOptions {
+  std::string algorithm = "GN_DIRECT_L";
+  std::string local_algorithm = "LN_BOBYQA";
+  int64_t max_evaluations = 2000;   ///< global stage, per order
+  int64_t local_evaluations = 500;  ///< polish, per order
+  double x_tol = 1e-8;
+  std::string order;
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+struct IpoptPlannerOptions {
+  double fd_step = 1e-6;          ///< rad, central differences
+  int max_iterations = 100;
+  double tol = 1e-8;
+  double start_step_deg = 30.0;   ///< coarse grid giving the start point
+  std::string order;
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+/// One planner class per method over the heading objective (generic search in search.h).
+template <class OptionsT>
+class SearchPlanner : public Planner {
+ public:
+  using Options = OptionsT;
+  SearchPlanner(std::string name, Options options)
+      : Planner(std::move(name)), options_(std::move(options)) {}
+
+ private:
+  PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
+                    Budget& budget) const override;
+  Options options_;
+};
+
+using BracketPlanner = SearchPlanner<BracketPlannerOptions>;
+using BracketBoundaryPlanner = SearchPlanner<BoundaryPlannerOptions>;
+using ParabolaPlanner = SearchPlanner<ParabolaPlannerOptions>;
+using NloptPlanner = SearchPlanner<NloptPlannerOptions>;
+using IpoptPlanner = SearchPlanner<IpoptPlannerOptions>;
+
+/// §2.2.3: the same options as bracketing, one free heading.
+struct ReducedOptions : BracketPlannerOptions {};
+using ReducedPlanner = SearchPlanner<ReducedOptions>;
+
+}  // namespace sensepath::dubins

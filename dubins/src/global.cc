@@ -1,0 +1,193 @@
+// dubins-global (thesis §2.2.1): every combination of p grid headings at the first n - 1 targets,
+// for every order: n! p^(n-1) strings. The thesis estimated ~13 minutes for 3 targets at 1 degree
+// (777,600 strings at 1 ms each). Here every Dubins segment a string can use is computed once
+// into a table (start -> (target, heading), (target, heading) -> (target, heading), and
+// (target, heading) -> target with the attack heading), so a string costs n table reads and
+// the inner loop over the last heading reads two contiguous rows. Work is split over
+// std::threads by (order, first heading); ties are broken by the lowest (order, headings)
+// index, so the result does not depend on the number of threads.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/dubins/attack_heading.h"
+#include "sensepath/dubins/dubins_path.h"
+#include "sensepath/dubins/planners.h"
+
+namespace sensepath::dubins {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Best {
+  double length = kInf;
+  int64_t item = std::numeric_limits<int64_t>::max();
+  std::vector<int> k;  // heading indices at order[0..n-2]
+
+  bool Better(double len, int64_t it) const {
+    return len < length || (len == length && it < item);
+  }
+};
+
+// Runs `work(i)` for i in [0, count) on `threads` threads (the caller's included).
+template <class Work>
+void ParallelFor(int64_t count, int threads, Work&& work) {
+  std::atomic<int64_t> next{0};
+  auto loop = [&](int tid) {
+    for (int64_t i; (i = next.fetch_add(1)) < count;) work(i, tid);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(loop, t);
+  loop(0);
+  for (auto& t : pool) t.join();
+}
+
+}  // namespace
+
+PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                 Budget& budget) const {
+  const StringProblem problem = StringProblem::From(scenario);
+  const int n = problem.size();
+  const auto orders = OrdersToSearch(options_.order, n);
+  const int p = options_.points();
+  const double rho = problem.rho;
+  int threads = options_.threads > 0 ? options_.threads
+                                     : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, threads);
+
+  PlanResult result;
+  result.path = Path(scenario.start, rho);
+  if (n == 1) {
+    result.path = StringPath(problem, {0}, {});
+    result.stats.evaluations = 1;
+    result.details = {{"order", {0}}, {"headings", nlohmann::json::array()}, {"points", p}};
+    budget.MarkBest();
+    return result;
+  }
+
+  // Endpoints at every grid heading of every target (the trigonometry of the whole search).
+  std::vector<double> heading(p);
+  for (int k = 0; k < p; ++k) heading[k] = kTwoPi * k / p;
+  std::vector<DubinsEndpoint> ends(static_cast<size_t>(n) * p);
+  for (int a = 0; a < n; ++a)
+    for (int k = 0; k < p; ++k)
+      ends[a * p + k] = DubinsEndpoint(problem.targets[a].x(), problem.targets[a].y(), heading[k]);
+  const DubinsEndpoint start(problem.start);
+  const size_t pp = static_cast<size_t>(p) * p;
+
+  // Segment tables.
+  std::vector<double> first(static_cast<size_t>(n) * p);       // start -> (a, k)
+  std::vector<double> pair(static_cast<size_t>(n) * n * pp);   // (a, k) -> (b, l)
+  std::vector<double> last(static_cast<size_t>(n) * n * p);    // (b, l) -> c, attack heading
+  for (int a = 0; a < n; ++a)
+    for (int k = 0; k < p; ++k) first[a * p + k] = DubinsShortestLength(start, ends[a * p + k], rho);
+  const int64_t rows = static_cast<int64_t>(n) * n * p;
+  ParallelFor(rows, threads, [&](int64_t row, int) {
+    const int a = static_cast<int>(row / (static_cast<int64_t>(n) * p));
+    const int b = static_cast<int>(row / p % n);
+    const int k = static_cast<int>(row % p);
+    if (a == b) return;
+    const DubinsEndpoint& from = ends[a * p + k];
+    last[(static_cast<size_t>(a) * n + b) * p + k] =
+        ShortestToPoint(from, problem.targets[b], rho).length();
+    double* out = &pair[(static_cast<size_t>(a) * n + b) * pp + static_cast<size_t>(k) * p];
+    for (int l = 0; l < p; ++l) out[l] = DubinsShortestLength(from, ends[b * p + l], rho);
+  });
+
+  // Strings: items are (order, first heading); inner levels enumerate the other headings.
+  const int64_t items = static_cast<int64_t>(orders.size()) * p;
+  int64_t per_item = 1;
+  for (int i = 0; i < n - 2; ++i) per_item *= p;
+  std::vector<Best> best(threads);
+  std::vector<int64_t> done(threads, 0);
+  std::atomic<bool> timed_out{false};
+  const double limit = options.time_limit_s;
+  ParallelFor(items, threads, [&](int64_t item, int tid) {
+    if (timed_out.load(std::memory_order_relaxed)) return;
+    if (std::isfinite(limit) && budget.elapsed_s() >= limit) {
+      timed_out = true;
+      return;
+    }
+    const std::vector<int>& order = orders[item / p];
+    const int k0 = static_cast<int>(item % p);
+    Best& b = best[tid];
+    std::vector<int> k(n - 1);
+    k[0] = k0;
+    const double base = first[order[0] * p + k0];
+    // Depth-first over the headings at order[1..n-2] with the prefix length carried down.
+    auto rec = [&](auto&& self, int level, double prefix) -> void {
+      const int from = order[level - 1], to = order[level];
+      const double* row = &pair[(static_cast<size_t>(from) * n + to) * pp +
+                                static_cast<size_t>(k[level - 1]) * p];
+      if (level == n - 2) {
+        const double* tail = &last[(static_cast<size_t>(to) * n + order[level + 1]) * p];
+        int arg = -1;
+        double m = kInf;
+        for (int l = 0; l < p; ++l) {
+          const double len = row[l] + tail[l];
+          if (len < m) {
+            m = len;
+            arg = l;
+          }
+        }
+        if (b.Better(prefix + m, item)) {
+          b.length = prefix + m;
+          b.item = item;
+          k[level] = arg;
+          b.k = k;
+        }
+        return;
+      }
+      for (int l = 0; l < p; ++l) {
+        k[level] = l;
+        self(self, level + 1, prefix + row[l]);
+      }
+    };
+    if (n == 2) {
+      const double len = base + last[(static_cast<size_t>(order[0]) * n + order[1]) * p + k0];
+      if (b.Better(len, item)) {
+        b.length = len;
+        b.item = item;
+        b.k = k;
+      }
+    } else {
+      rec(rec, 1, base);
+    }
+    ++done[tid];
+  });
+
+  Best overall;
+  for (const Best& b : best)
+    if (overall.Better(b.length, b.item) && !b.k.empty()) overall = b;
+  int64_t items_done = 0;
+  for (int64_t d : done) items_done += d;
+  result.stats.evaluations = items_done * per_item;
+  result.stats.iterations = items_done;
+  if (timed_out) {
+    result.status = PlanStatus::kTimeLimit;
+    result.message = "time limit reached after " + std::to_string(result.stats.evaluations) +
+                     " of " + std::to_string(items * per_item) + " strings";
+  }
+  if (overall.k.empty()) return result;
+  budget.MarkBest();
+  const std::vector<int>& order = orders[overall.item / p];
+  std::vector<double> psi(n - 1);
+  for (int i = 0; i < n - 1; ++i) psi[i] = heading[overall.k[i]];
+  result.path = StringPath(problem, order, psi);
+  result.details = {{"order", order},
+                    {"headings", psi},
+                    {"string_length", overall.length},
+                    {"points", p},
+                    {"strings", result.stats.evaluations},
+                    {"orders_searched", orders.size()},
+                    {"threads", threads},
+                    {"cached_segments", static_cast<int64_t>(n) * p +
+                                            static_cast<int64_t>(n) * (n - 1) * (pp + p)}};
+  return result;
+}
+
+}  // namespace sensepath::dubins

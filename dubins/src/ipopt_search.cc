@@ -1,0 +1,123 @@
+// Ipopt behind the generic search interface (thesis §2.2.4, the fmincon of its day): the
+// objective's gradient by central finite differences, the Hessian by L-BFGS. The path-length
+// function is discontinuous (§2.2.3), so Ipopt typically stops at a local minimum or on a
+// discontinuity; its return status is reported as is.
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTNLP.hpp>
+
+#include <cmath>
+
+#include "sensepath/dubins/search.h"
+
+namespace sensepath::dubins {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class ObjectiveNlp : public Ipopt::TNLP {
+ public:
+  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start)
+      : eval_(eval), fd_step_(fd_step), start_(std::move(start)) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = eval_.dim();
+    m = 0;
+    nnz_jac_g = 0;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = eval_.bounds().lower[i];
+      x_u[i] = eval_.bounds().upper[i];
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    for (Index i = 0; i < n; ++i) x[i] = start_[i];
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& obj) override {
+    obj = eval_(std::vector<double>(x, x + n));
+    return std::isfinite(obj);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    std::vector<double> p(x, x + n);
+    for (Index i = 0; i < n; ++i) {
+      const double xi = p[i];
+      p[i] = xi + fd_step_;
+      const double up = eval_(p);
+      p[i] = xi - fd_step_;
+      const double down = eval_(p);
+      p[i] = xi;
+      grad[i] = (up - down) / (2.0 * fd_step_);
+    }
+    return !eval_.stopped();
+  }
+  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+
+ private:
+  Evaluator& eval_;
+  double fd_step_;
+  std::vector<double> start_;
+};
+
+const char* StatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "Internal_Error";
+  }
+}
+
+}  // namespace
+
+SearchReport IpoptSearch(Evaluator& eval, const IpoptOptions& o, const std::vector<double>& start) {
+  SearchReport report;
+  if (eval.dim() == 0) return GridSearch(eval, 1);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetIntegerValue("max_iter", o.max_iterations);
+  app->Options()->SetNumericValue("tol", o.tol);
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) {
+    Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start));
+    status = app->OptimizeTNLP(nlp);
+    if (Ipopt::IsValid(app->Statistics())) report.iterations = app->Statistics()->IterationCount();
+  }
+  report.details = {{"ipopt_status", StatusName(status)},
+                    {"ipopt_iterations", report.iterations},
+                    {"fd_step", o.fd_step},
+                    {"converged", status == Ipopt::Solve_Succeeded ||
+                                      status == Ipopt::Solved_To_Acceptable_Level}};
+  return report;
+}
+
+}  // namespace sensepath::dubins

@@ -1,0 +1,234 @@
+#include "sensepath/dubins/planners.h"
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/core/error.h"
+
+namespace sensepath::dubins {
+
+std::vector<std::vector<int>> OrdersToSearch(const std::string& order, int n) {
+  if (order.empty()) return AllOrders(n);
+  return {ParseOrder(order, n)};
+}
+
+namespace {
+
+bool OrderSyntaxOk(const std::string& order, std::string* error) {
+  for (char c : order)
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == ',')) {
+      *error = "order must be target indices separated by commas, e.g. order=2,0,1";
+      return false;
+    }
+  return true;
+}
+
+bool Positive(double v, const char* key, std::string* error) {
+  if (std::isfinite(v) && v > 0.0) return true;
+  *error = std::string(key) + " must be positive";
+  return false;
+}
+
+void AddOrder(OptionSet& set, std::string* order) {
+  set.Add("order", order, "fixed target order, e.g. 2,0,1 (empty: all n! orders)");
+}
+
+SearchReport RunMethod(const BracketPlannerOptions& o, Evaluator& eval, uint64_t) {
+  return BracketSearch(eval, {Radians(o.initial_step_deg), o.step_factor, Radians(o.min_step_deg),
+                              o.max_iterations});
+}
+SearchReport RunMethod(const BoundaryPlannerOptions& o, Evaluator& eval, uint64_t) {
+  return BracketBoundarySearch(eval,
+                               {Radians(o.initial_step_deg), Radians(o.min_step_deg), o.max_iterations});
+}
+SearchReport RunMethod(const ParabolaPlannerOptions& o, Evaluator& eval, uint64_t) {
+  ParabolaOptions p;
+  p.initial_step = Radians(o.initial_step_deg);
+  p.x_tol = Radians(o.x_tol_deg);
+  p.max_iterations = o.max_iterations;
+  p.max_sweeps = o.max_sweeps;
+  return ParabolaSearch(eval, p);
+}
+SearchReport RunMethod(const NloptPlannerOptions& o, Evaluator& eval, uint64_t seed) {
+  return NloptSearch(eval, {o.algorithm, o.local_algorithm, o.max_evaluations,
+                            o.local_evaluations, o.x_tol, seed});
+}
+SearchReport RunMethod(const IpoptPlannerOptions& o, Evaluator& eval, uint64_t) {
+  GridSearch(eval, std::max(1, static_cast<int>(std::ceil(360.0 / o.start_step_deg - 1e-9))));
+  const int64_t grid = eval.evaluations();
+  if (eval.stopped()) return {};
+  SearchReport r = IpoptSearch(eval, {o.fd_step, o.max_iterations, o.tol}, eval.best_x());
+  r.details["start_grid_evaluations"] = grid;
+  return r;
+}
+
+}  // namespace
+
+// ---- options ----
+
+void GlobalOptions::Declare(OptionSet& set) {
+  set.Add("resolution_deg", &resolution_deg, "heading grid step in degrees (p = 360 / step)",
+          1e-3, 360.0);
+  set.Add("threads", &threads, "worker threads (0 = all cores)", 0, 256);
+  AddOrder(set, &order);
+}
+bool GlobalOptions::IsValid(std::string* error) const {
+  if (!Positive(resolution_deg, "resolution_deg", error)) return false;
+  if (threads < 0) {
+    *error = "threads must be >= 0";
+    return false;
+  }
+  return OrderSyntaxOk(order, error);
+}
+int GlobalOptions::points() const {
+  return std::max(1, static_cast<int>(std::lround(360.0 / resolution_deg)));
+}
+
+void BracketPlannerOptions::Declare(OptionSet& set) {
+  set.Add("initial_step_deg", &initial_step_deg, "coarse grid step (degrees)", 1e-6, 360.0);
+  set.Add("step_factor", &step_factor, "step shrink per refinement; interval = old step either side",
+          1e-3, 0.5);
+  set.Add("min_step_deg", &min_step_deg, "stop when the step is below this (degrees)", 1e-12, 360.0);
+  set.Add("max_iterations", &max_iterations, "refinement cap", 0);
+  AddOrder(set, &order);
+}
+bool BracketPlannerOptions::IsValid(std::string* error) const {
+  if (!Positive(initial_step_deg, "initial_step_deg", error) ||
+      !Positive(min_step_deg, "min_step_deg", error))
+    return false;
+  if (!(step_factor > 0.0 && step_factor <= 0.5)) {
+    *error = "step_factor must be in (0, 0.5]";
+    return false;
+  }
+  return OrderSyntaxOk(order, error);
+}
+
+void BoundaryPlannerOptions::Declare(OptionSet& set) {
+  set.Add("initial_step_deg", &initial_step_deg, "coarse grid step (degrees)", 1e-6, 360.0);
+  set.Add("min_step_deg", &min_step_deg, "stop when the half interval is below this (degrees)",
+          1e-12, 360.0);
+  set.Add("max_iterations", &max_iterations, "halving cap", 0);
+  AddOrder(set, &order);
+}
+bool BoundaryPlannerOptions::IsValid(std::string* error) const {
+  if (!Positive(initial_step_deg, "initial_step_deg", error) ||
+      !Positive(min_step_deg, "min_step_deg", error))
+    return false;
+  return OrderSyntaxOk(order, error);
+}
+
+void ParabolaPlannerOptions::Declare(OptionSet& set) {
+  set.Add("initial_step_deg", &initial_step_deg, "coarse grid step and first bracket (degrees)",
+          1e-6, 360.0);
+  set.Add("x_tol_deg", &x_tol_deg, "stop a line search when its bracket is below this (degrees)",
+          1e-12, 360.0);
+  set.Add("max_iterations", &max_iterations, "parabola steps per line search", 0);
+  set.Add("max_sweeps", &max_sweeps, "sweeps over the coordinates", 1);
+  AddOrder(set, &order);
+}
+bool ParabolaPlannerOptions::IsValid(std::string* error) const {
+  if (!Positive(initial_step_deg, "initial_step_deg", error) ||
+      !Positive(x_tol_deg, "x_tol_deg", error))
+    return false;
+  return OrderSyntaxOk(order, error);
+}
+
+void NloptPlannerOptions::Declare(OptionSet& set) {
+  set.Add("algorithm", &algorithm, "NLopt algorithm name (GN_DIRECT_L, GN_CRS2_LM, G_MLSL_LDS, LN_BOBYQA, ...)");
+  set.Add("local_algorithm", &local_algorithm, "local polish and MLSL's local optimizer, or none");
+  set.Add("max_evaluations", &max_evaluations, "evaluation budget of the global stage, per order", 1);
+  set.Add("local_evaluations", &local_evaluations, "evaluation budget of the polish, per order", 1);
+  set.Add("x_tol", &x_tol, "absolute heading tolerance (rad)", 0.0);
+  AddOrder(set, &order);
+}
+bool NloptPlannerOptions::IsValid(std::string* error) const {
+  try {
+    CheckNloptAlgorithm(algorithm, "algorithm");
+    CheckNloptAlgorithm(local_algorithm, "local_algorithm");
+  } catch (const InputError& e) {
+    *error = e.what();
+    return false;
+  }
+  if (max_evaluations < 1 || local_evaluations < 1) {
+    *error = "max_evaluations and local_evaluations must be at least 1";
+    return false;
+  }
+  return OrderSyntaxOk(order, error);
+}
+
+void IpoptPlannerOptions::Declare(OptionSet& set) {
+  set.Add("fd_step", &fd_step, "finite-difference step for the gradient (rad)", 1e-12, 1.0);
+  set.Add("max_iterations", &max_iterations, "Ipopt max_iter", 1);
+  set.Add("tol", &tol, "Ipopt tol", 1e-14, 1.0);
+  set.Add("start_step_deg", &start_step_deg, "coarse grid step giving the start point (degrees)",
+          1e-3, 360.0);
+  AddOrder(set, &order);
+}
+bool IpoptPlannerOptions::IsValid(std::string* error) const {
+  if (!Positive(fd_step, "fd_step", error) || !Positive(tol, "tol", error) ||
+      !Positive(start_step_deg, "start_step_deg", error))
+    return false;
+  return OrderSyntaxOk(order, error);
+}
+
+// ---- the generic-search planners ----
+
+template <class OptionsT>
+PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                           Budget& budget) const {
+  const StringProblem problem = StringProblem::From(scenario);
+  const int n = problem.size();
+  const auto orders = OrdersToSearch(options_.order, n);
+  const bool reduced = std::is_same_v<OptionsT, ReducedOptions> && n >= 2;
+  const int dim = reduced ? 1 : n - 1;
+
+  PlanResult result;
+  result.path = Path(scenario.start, problem.rho);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> best_order;
+  std::vector<double> best_x;
+  nlohmann::json best_method;
+  for (size_t oi = 0; oi < orders.size(); ++oi) {
+    Evaluator eval(HeadingObjective(problem, orders[oi], reduced), SearchBounds::Headings(dim), 0,
+                   &budget, options.record_trace ? &result.trace : nullptr,
+                   static_cast<double>(oi));
+    const SearchReport report = RunMethod(options_, eval, options.seed);
+    result.stats.evaluations += eval.evaluations();
+    result.stats.iterations += report.iterations;
+    if (eval.best_f() < best) {
+      best = eval.best_f();
+      best_order = orders[oi];
+      best_x = eval.best_x();
+      best_method = report.details;
+    }
+    if (eval.status() == PlanStatus::kTimeLimit) {
+      result.status = PlanStatus::kTimeLimit;
+      result.message = "time limit reached after " + std::to_string(oi + 1) + " of " +
+                       std::to_string(orders.size()) + " orders";
+      break;
+    }
+  }
+  if (best_order.empty()) return result;
+  const std::vector<double> headings =
+      reduced ? ReducedHeadings(problem, best_order, best_x[0]) : best_x;
+  result.path = StringPath(problem, best_order, headings);
+  result.details = {{"order", best_order},
+                    {"headings", headings},
+                    {"string_length", best},
+                    {"orders_searched", orders.size()},
+                    {"free_headings", dim},
+                    {"method", best_method}};
+  if (options.record_trace) result.details["trace_columns"] = "order index, headings..., length";
+  return result;
+}
+
+template class SearchPlanner<BracketPlannerOptions>;
+template class SearchPlanner<BoundaryPlannerOptions>;
+template class SearchPlanner<ParabolaPlannerOptions>;
+template class SearchPlanner<NloptPlannerOptions>;
+template class SearchPlanner<IpoptPlannerOptions>;
+template class SearchPlanner<ReducedOptions>;
+
+}  // namespace sensepath::dubins

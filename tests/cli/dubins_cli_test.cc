@@ -1,0 +1,106 @@
+// End-to-end tests of `sensepath dubins` and of the constrained-end planners' option errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class DubinsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sensepath_dubins_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    const char* bin = std::getenv("SENSEPATH_BIN");
+    bin_ = bin ? bin : "build/bin/sensepath";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun Sensepath(const std::string& args, const std::string& input = "") {
+    std::ofstream(dir_ / "in.txt") << input;
+    const std::string cmd = "cd '" + dir_.string() + "' && timeout 120 '" + bin_ + "' " + args +
+                            " > out.txt 2> err.txt < in.txt";
+    const int status = std::system(cmd.c_str());
+    return {WEXITSTATUS(status), Slurp(dir_ / "out.txt"), Slurp(dir_ / "err.txt")};
+  }
+  void ExpectOneLineError(const CliRun& r, const std::string& what) {
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  }
+
+  fs::path dir_;
+  std::string bin_;
+};
+
+TEST_F(DubinsCli, WritesLengthAndWordPerLine) {
+  const CliRun r = Sensepath("dubins",
+                          "0,0,0,1000,0,0,1700\n"
+                          "# a comment and a blank line are skipped\n\n"
+                          "0,0,0,0,8500,3.141592653589793,1700\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string a, b;
+  std::getline(in, a);
+  std::getline(in, b);
+  EXPECT_NEAR(std::stod(a.substr(0, a.find(','))), 1000.0, 1e-9);
+  EXPECT_TRUE(a.ends_with(",LSL") || a.ends_with(",RSR")) << a;
+  // A left U-turn with a 5100 ft straight: pi * 1700 + 5100.
+  EXPECT_NEAR(std::stod(b.substr(0, b.find(','))), 3.141592653589793 * 1700 + 5100, 1e-6);
+  EXPECT_TRUE(b.ends_with(",LSL")) << b;
+}
+
+TEST_F(DubinsCli, AllWritesSixLengths) {
+  const CliRun r = Sensepath("dubins --all", "0,0,0,10,0,3.141592653589793,1700\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), ','), 5) << r.out;
+  EXPECT_NE(r.out.find("inf"), std::string::npos) << r.out;  // the mixed words do not exist
+}
+
+TEST_F(DubinsCli, BadLinesAreOneLineErrorsNamingTheLine) {
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,1,1700\n0,0,x,1,1,1,1700\n"), "line 2");
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,1\n"), "line 1: expected 7");
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,1,0\n"), "rho must be positive");
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,nan,1700\n"), "non-finite");
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,1,1700,\n"), "expected 7");
+}
+
+TEST_F(DubinsCli, PlannersPlanVerifyAndRejectBadOptions) {
+  std::ofstream(dir_ / "s.json") << R"({"vehicle": {"x": 0, "y": 0, "heading": 1.2},
+    "targets": [[1500, 800], [2100, 1900], [400, 2600]]})";
+  for (const char* planner : {"dubins-global", "dubins-bracket", "dubins-reduced", "dubins-nlopt"}) {
+    const CliRun p = Sensepath(std::string("plan --scenario s.json --json --planner ") + planner);
+    ASSERT_EQ(p.code, 0) << planner << p.err;
+    std::ofstream(dir_ / "plan.json") << p.out;
+    const CliRun v = Sensepath("verify --scenario s.json --plan plan.json");
+    EXPECT_EQ(v.code, 0) << planner << v.out << v.err;
+    EXPECT_TRUE(nlohmann::json::parse(p.out)["details"].contains("headings")) << planner;
+  }
+  const std::string plan = "plan --scenario s.json --planner ";
+  ExpectOneLineError(Sensepath(plan + "dubins-global --opt resolution_deg=-1"), "resolution_deg");
+  ExpectOneLineError(Sensepath(plan + "dubins-nlopt --opt algorithm=GN_NOPE"),
+                     "unknown NLopt algorithm 'GN_NOPE'");
+  ExpectOneLineError(Sensepath(plan + "dubins-nlopt --opt max_evaluations=0"), "max_evaluations");
+  ExpectOneLineError(Sensepath(plan + "dubins-bracket --opt order=0,0,1"), "permutation");
+}
+
+}  // namespace

@@ -34,5 +34,5 @@ sensepath_add_test(cli_test
 add_dependencies(cli_test sensepath)
 
 sensepath_add_test(linkage_test
-  SOURCES linkage/linkage_segment_test.cc
+  SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc
   LIBS sensepath::linkage sensepath_test_support)

@@ -35,6 +35,8 @@ void AddOrder(OptionSet& set, std::string* order) {
   set.Add("order", order, "fixed target order, e.g. 2,0,1 (empty: all n! orders)");
 }
 
+}  // namespace
+
 SearchReport RunMethod(const BracketPlannerOptions& o, Evaluator& eval, uint64_t) {
   return BracketSearch(eval, {Radians(o.initial_step_deg), o.step_factor, Radians(o.min_step_deg),
                               o.max_iterations});
@@ -63,8 +65,6 @@ SearchReport RunMethod(const IpoptPlannerOptions& o, Evaluator& eval, uint64_t) 
   r.details["start_grid_evaluations"] = grid;
   return r;
 }
-
-}  // namespace
 
 // ---- options ----
 
@@ -175,26 +175,19 @@ bool IpoptPlannerOptions::IsValid(std::string* error) const {
 
 // ---- the generic-search planners ----
 
-template <class OptionsT>
-PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanOptions& options,
-                                           Budget& budget) const {
-  const StringProblem problem = StringProblem::From(scenario);
-  const int n = problem.size();
-  const auto orders = OrdersToSearch(options_.order, n);
-  const bool reduced = std::is_same_v<OptionsT, ReducedOptions> && n >= 2;
-  const int dim = reduced ? 1 : n - 1;
-
+PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector<int>>& orders,
+                        const std::function<SearchReport(Evaluator&)>& method,
+                        const PlanOptions& options, Budget& budget, const Pose& start, double rho) {
   PlanResult result;
-  result.path = Path(scenario.start, problem.rho);
+  result.path = Path(start, rho);
   double best = std::numeric_limits<double>::infinity();
   std::vector<int> best_order;
   std::vector<double> best_x;
   nlohmann::json best_method;
   for (size_t oi = 0; oi < orders.size(); ++oi) {
-    Evaluator eval(HeadingObjective(problem, orders[oi], reduced), SearchBounds::Headings(dim), 0,
-                   &budget, options.record_trace ? &result.trace : nullptr,
-                   static_cast<double>(oi));
-    const SearchReport report = RunMethod(options_, eval, options.seed);
+    Evaluator eval(p.objective(orders[oi]), SearchBounds::Headings(p.dim), 0, &budget,
+                   options.record_trace ? &result.trace : nullptr, static_cast<double>(oi));
+    const SearchReport report = method(eval);
     result.stats.evaluations += eval.evaluations();
     result.stats.iterations += report.iterations;
     if (eval.best_f() < best) {
@@ -202,6 +195,7 @@ PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanO
       best_order = orders[oi];
       best_x = eval.best_x();
       best_method = report.details;
+      budget.MarkBest();
     }
     if (eval.status() == PlanStatus::kTimeLimit) {
       result.status = PlanStatus::kTimeLimit;
@@ -211,17 +205,42 @@ PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanO
     }
   }
   if (best_order.empty()) return result;
-  const std::vector<double> headings =
-      reduced ? ReducedHeadings(problem, best_order, best_x[0]) : best_x;
-  result.path = StringPath(problem, best_order, headings);
+  result.path = p.path(best_order, best_x);
   result.details = {{"order", best_order},
-                    {"headings", headings},
+                    {p.variables, best_x},
                     {"string_length", best},
                     {"orders_searched", orders.size()},
-                    {"free_headings", dim},
+                    {"free_variables", p.dim},
                     {"method", best_method}};
-  if (options.record_trace) result.details["trace_columns"] = "order index, headings..., length";
+  if (p.describe) result.details.update(p.describe(best_order, best_x));
+  if (options.record_trace)
+    result.details["trace_columns"] = "order index, " + p.variables + "..., length";
   return result;
+}
+
+template <class OptionsT>
+PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                           Budget& budget) const {
+  const StringProblem problem = StringProblem::From(scenario);
+  const int n = problem.size();
+  const bool reduced = std::is_same_v<OptionsT, ReducedOptions> && n >= 2;
+  Parameterization p;
+  p.dim = reduced ? 1 : n - 1;
+  p.variables = reduced ? "psi1" : "headings";
+  p.objective = [&](const std::vector<int>& order) {
+    return HeadingObjective(problem, order, reduced);
+  };
+  p.path = [&](const std::vector<int>& order, const std::vector<double>& x) {
+    return reduced ? ReducedStringPath(problem, order, x[0]) : StringPath(problem, order, x);
+  };
+  if (reduced)
+    p.describe = [&](const std::vector<int>& order, const std::vector<double>& x) {
+      return nlohmann::json{{"headings", ReducedHeadings(problem, order, x[0])}};
+    };
+  return SearchOrders(
+      p, OrdersToSearch(options_.order, n),
+      [&](Evaluator& eval) { return RunMethod(options_, eval, options.seed); }, options, budget,
+      scenario.start, problem.rho);
 }
 
 template class SearchPlanner<BracketPlannerOptions>;

@@ -2,6 +2,7 @@
 
 #include "sensepath/discrete/register.h"
 #include "sensepath/dubins/register.h"
+#include "sensepath/linkage/register.h"
 
 namespace sensepath::experiments {
 
@@ -9,6 +10,7 @@ PlannerRegistry BuiltinRegistry() {
   PlannerRegistry registry;
   discrete::RegisterDiscretePlanners(registry);
   dubins::RegisterDubinsPlanners(registry);
+  linkage::RegisterLinkagePlanners(registry);
   return registry;
 }
 

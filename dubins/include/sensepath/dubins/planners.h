@@ -14,6 +14,7 @@
 //   dubins-nlopt             §2.2.4  any NLopt algorithm by name, then a local polish
 //   dubins-ipopt             §2.2.4  Ipopt, finite-difference gradients, from a coarse grid
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,33 @@ struct IpoptPlannerOptions {
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;
 };
+
+/// A parameterization of constrained-end strings: the headings of §2.2 or the linkage angles of
+/// §2.3 (linkage/). For each target order it gives an objective over `dim` periodic variables
+/// in [0, 2 pi) and the path at a point, so the search methods and the loop over orders below
+/// serve both parameterizations.
+struct Parameterization {
+  int dim = 0;
+  std::string variables = "x";  ///< the key of the winning point in details ("headings", "phi1")
+  std::function<Objective(const std::vector<int>& order)> objective;
+  std::function<Path(const std::vector<int>& order, const std::vector<double>& x)> path;
+  /// Optional extra details for the winning point.
+  std::function<nlohmann::json(const std::vector<int>& order, const std::vector<double>& x)> describe;
+};
+
+/// The search method a planner's options select, run on one order's evaluator.
+SearchReport RunMethod(const BracketPlannerOptions& o, Evaluator& eval, uint64_t seed);
+SearchReport RunMethod(const BoundaryPlannerOptions& o, Evaluator& eval, uint64_t seed);
+SearchReport RunMethod(const ParabolaPlannerOptions& o, Evaluator& eval, uint64_t seed);
+SearchReport RunMethod(const NloptPlannerOptions& o, Evaluator& eval, uint64_t seed);
+SearchReport RunMethod(const IpoptPlannerOptions& o, Evaluator& eval, uint64_t seed);
+
+/// Runs `method` on every order and keeps the shortest string; fills the path (from `start` at
+/// radius `rho`), evaluations, iterations, the time-limit status, the trace and details
+/// ("order", the winning point, "string_length", "orders_searched", "free_variables", "method").
+PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector<int>>& orders,
+                        const std::function<SearchReport(Evaluator&)>& method,
+                        const PlanOptions& options, Budget& budget, const Pose& start, double rho);
 
 /// One planner class per method over the heading objective (generic search in search.h).
 template <class OptionsT>

@@ -15,7 +15,7 @@ sensepath_add_test(discrete_test
   LIBS sensepath::discrete sensepath_test_support)
 
 sensepath_add_test(experiments_test
-  SOURCES experiments/registry_test.cc experiments/svg_test.cc
+  SOURCES experiments/registry_test.cc experiments/svg_test.cc experiments/landscape_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
 # OMPL is the Dubins oracle. Only libompl itself is linked (OMPL_LIBRARIES also lists Boost

@@ -21,6 +21,7 @@ Command AddPlanCommand(CLI::App& parent);
 Command AddVerifyCommand(CLI::App& parent);
 Command AddPlannersCommand(CLI::App& parent);
 Command AddDemoCommand(CLI::App& parent);
+Command AddLandscapeCommand(CLI::App& parent);
 Command AddDubinsCommand(CLI::App& parent);
 
 /// --step-rad / --step / --seed / --time-limit / --node-limit, shared by the verbs that plan.

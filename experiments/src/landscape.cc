@@ -1,0 +1,100 @@
+#include "sensepath/experiments/landscape.h"
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/core/error.h"
+#include "sensepath/linkage/planners.h"
+
+namespace sensepath::experiments {
+
+int LandscapeDimension(const Scenario& scenario, const std::string& param) {
+  const int n = static_cast<int>(scenario.targets.size());
+  if (param == "dubins") return n - 1;
+  if (param == "dubins-reduced") return n >= 2 ? 1 : 0;
+  if (param == "linkage") return n;
+  throw InputError("--param must be dubins, dubins-reduced or linkage, not '" + param + "'");
+}
+
+dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& r) {
+  const int n = static_cast<int>(scenario.targets.size());
+  const int dim = LandscapeDimension(scenario, r.param);
+  if (dim == 0) throw InputError("the " + r.param + " parameterization has no free variable here");
+  std::vector<int> order = r.order;
+  if (order.empty()) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
+  }
+  if (static_cast<int>(order.size()) != n) throw InputError("--order must list every target once");
+  if (r.dim0 < 0 || r.dim0 >= dim) throw InputError("--dims: variable out of range 0.." + std::to_string(dim - 1));
+  if (r.dim1 >= dim || r.dim1 == r.dim0) throw InputError("--dims: second variable out of range or repeated");
+  if (r.points < 2 || r.points > 100000) throw InputError("--points must be in 2..100000");
+  std::vector<double> base = r.base.empty() ? std::vector<double>(dim, 0.0) : r.base;
+  if (static_cast<int>(base.size()) != dim)
+    throw InputError("--base needs " + std::to_string(dim) + " values");
+  dubins::Objective f;
+  if (r.param == "linkage") {
+    linkage::GeometryOptions g;
+    OptionSet set;
+    g.Declare(set);
+    set.Apply(r.linkage, "linkage");
+    std::string error;
+    if (!g.IsValid(&error)) throw InputError("linkage: " + error);
+    f = linkage::LinkageObjective(g.Problem(scenario), order);
+  } else {
+    if (!r.linkage.empty()) throw InputError("--opt applies to --param linkage only");
+    f = dubins::HeadingObjective(dubins::StringProblem::From(scenario), order,
+                                 r.param == "dubins-reduced");
+  }
+  return dubins::EvaluateLandscape(f, base, r.dim0, r.points, r.dim1, r.dim1 >= 0 ? r.points : 0,
+                                   0.0, kTwoPi);
+}
+
+Roughness MeasureRoughness(const dubins::Landscape& l, double turn_radius, double jump_rt_per_rad) {
+  Roughness out;
+  int jumps = 0;
+  double tv = 0.0;
+  auto line = [&](const std::vector<double>& axis, auto value) {
+    if (axis.size() < 2) return;
+    const double dx = axis[1] - axis[0];
+    double line_tv = 0.0;
+    for (size_t i = 0; i + 1 < axis.size(); ++i) {
+      const double step = std::abs(value(i + 1) - value(i)) / turn_radius;
+      line_tv += step;
+      if (step > jump_rt_per_rad * dx) {
+        ++jumps;
+        out.largest_jump_rt = std::max(out.largest_jump_rt, step);
+      }
+    }
+    tv += line_tv;
+    ++out.lines;
+  };
+  const size_t n1 = std::max<size_t>(1, l.axis1.size());
+  for (size_t j = 0; j < n1; ++j) line(l.axis0, [&](size_t i) { return l.value(i, j); });
+  if (!l.axis1.empty())
+    for (size_t i = 0; i < l.axis0.size(); ++i) line(l.axis1, [&](size_t j) { return l.value(i, j); });
+  if (out.lines > 0) {
+    out.jumps_per_line = static_cast<double>(jumps) / out.lines;
+    out.total_variation_rt = tv / out.lines;
+  }
+  return out;
+}
+
+std::string LandscapeCsv(const dubins::Landscape& l) {
+  std::ostringstream o;
+  o.precision(10);
+  if (l.axis1.empty()) {
+    o << "x0,length\n";
+    for (size_t i = 0; i < l.axis0.size(); ++i) o << l.axis0[i] << "," << l.value(i) << "\n";
+  } else {
+    o << "x0,x1,length\n";
+    for (size_t j = 0; j < l.axis1.size(); ++j)
+      for (size_t i = 0; i < l.axis0.size(); ++i)
+        o << l.axis0[i] << "," << l.axis1[j] << "," << l.value(i, j) << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace sensepath::experiments

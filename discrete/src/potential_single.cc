@@ -19,12 +19,15 @@ bool GreedyOptions::IsValid(std::string* error) const {
   return true;
 }
 
-int NearestUnsensed(const Scenario& scenario, const TreeWalker& w) {
+int NearestUnsensed(const TreeModel& model, const NodeState& node) {
+  const Scenario& scenario = model.scenario();
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < scenario.targets.size(); ++i) {
-    if (w.sensed & (TargetMask{1} << i)) continue;
-    const double d = (scenario.targets[i] - w.pose.position()).squaredNorm();
+    if (node.sensed & (TargetMask{1} << i)) continue;
+    const double dx = scenario.targets[i].x() - node.frame.x;
+    const double dy = scenario.targets[i].y() - node.frame.y;
+    const double d = dx * dx + dy * dy;
     if (d < best_d) {
       best_d = d;
       best = static_cast<int>(i);
@@ -33,19 +36,21 @@ int NearestUnsensed(const Scenario& scenario, const TreeWalker& w) {
   return best;
 }
 
-Move GreedyMove(const Scenario& scenario, const TreeGeometry& g, const TreeWalker& w,
-                const Eigen::Vector2d& goal, bool special_case) {
+Move GreedyMove(const TreeModel& model, const NodeState& node, const Eigen::Vector2d& goal,
+                bool special_case) {
+  const TreeGeometry& g = model.geometry();
   Move best = Move::kStraight;
-  Pose best_pose;
+  Frame best_frame;
   double best_d = std::numeric_limits<double>::infinity();
   for (Move m : {Move::kLeft, Move::kRight, Move::kStraight}) {
-    if (!g.Allowed(m, w.last, w.before)) continue;
-    const Pose child = g.Child(w.pose, m);
-    const double d = (goal - child.position()).squaredNorm();
+    if (!model.Allowed(node, m)) continue;
+    const Frame child = g.Child(node.frame, m);
+    const double dx = goal.x() - child.x, dy = goal.y() - child.y;
+    const double d = dx * dx + dy * dy;
     if (d < best_d) {
       best_d = d;
       best = m;
-      best_pose = child;
+      best_frame = child;
     }
   }
   if (!special_case || best == Move::kStraight) return best;
@@ -53,53 +58,66 @@ Move GreedyMove(const Scenario& scenario, const TreeGeometry& g, const TreeWalke
   // of radius dist(c, footprint) is never sensed. If the goal lies in it, turn the other way
   // (or go straight when the look-back forbids the other turn) until the centre has moved off.
   const double sigma = best == Move::kLeft ? 1.0 : -1.0;
-  const Eigen::Vector2d centre_body(0.0, sigma * g.turn_radius());
-  const double blind = scenario.sensor.DistanceTo(centre_body);
-  if ((goal - best_pose.ToWorld(centre_body)).norm() >= blind) return best;
+  const double r = g.turn_radius();
+  const double blind = model.scenario().sensor.DistanceTo({0.0, sigma * r});
+  const double cx = best_frame.x - best_frame.s * sigma * r;
+  const double cy = best_frame.y + best_frame.c * sigma * r;
+  if (std::hypot(goal.x() - cx, goal.y() - cy) >= blind) return best;
   const Move other = best == Move::kLeft ? Move::kRight : Move::kLeft;
-  return g.Allowed(other, w.last, w.before) ? other : Move::kStraight;
+  return model.Allowed(node, other) ? other : Move::kStraight;
+}
+
+WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, int max_steps,
+                   Budget* budget, std::vector<Move>* moves) {
+  int steps = 0;
+  while (node.sensed != model.all()) {
+    if (steps >= max_steps) return WalkEnd::kStepLimit;
+    if (budget && budget->TimeUp()) return WalkEnd::kTimeLimit;
+    const int target = NearestUnsensed(model, node);
+    const Move m = GreedyMove(model, node, model.scenario().targets[target], special_case);
+    node = model.Step(node, m);
+    moves->push_back(m);
+    ++steps;
+  }
+  return WalkEnd::kDone;
+}
+
+void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,
+                       bool special_case, int max_steps, std::vector<Move>* moves) {
+  const Footprint& sensor = model.scenario().sensor;
+  for (int steps = 0; steps < max_steps && node.sensed != model.all(); ++steps) {
+    if (sensor.Contains(node.frame.ToBody(goal))) return;
+    const Move m = GreedyMove(model, node, goal, special_case);
+    node = model.Step(node, m);
+    moves->push_back(m);
+  }
 }
 
 PlanResult PotentialSinglePlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
                                           Budget& budget) const {
-  const TreeGeometry g(scenario.vehicle.turn_radius, options.step_rad,
-                       TreeShapeFromString(options_.tree));
-  const SensingRule rule = SensingRuleFromString(options_.sensing);
-  const TargetMask all = AllTargets(scenario.targets.size());
-
+  const TreeModel model(scenario, options.step_rad, TreeShapeFromString(options_.tree),
+                        SensingRuleFromString(options_.sensing));
   PlanResult result;
-  result.path = Path(scenario.start, g.turn_radius());
-  TreeWalker w;
-  w.pose = scenario.start;
-  w.sensed = SenseAt(scenario, w.pose, 0);
-  int steps = 0;
-  while (w.sensed != all) {
-    if (steps >= options_.max_steps) {
-      result.status = PlanStatus::kStepLimit;
-      result.message = "step cap of " + std::to_string(options_.max_steps) + " reached";
-      break;
-    }
-    if (budget.TimeUp()) {
-      result.status = PlanStatus::kTimeLimit;
-      result.message = "time limit reached before every target was sensed";
-      break;
-    }
-    const int target = NearestUnsensed(scenario, w);
-    const Move m = GreedyMove(scenario, g, w, scenario.targets[target], options_.special_case);
-    const Pose next = g.Child(w.pose, m);
-    w.sensed = rule == SensingRule::kAlong ? SenseAlong(scenario, g, w.pose, m, w.sensed)
-                                           : SenseAt(scenario, next, w.sensed);
-    w.pose = next;
-    w.before = w.last;
-    w.last = m;
-    result.path.Append(ToSegmentKind(m), g.ds());
-    ++steps;
+  std::vector<Move> moves;
+  NodeState node = model.Root();
+  const WalkEnd end =
+      GreedyWalk(model, node, options_.special_case, options_.max_steps, &budget, &moves);
+  if (end == WalkEnd::kStepLimit) {
+    result.status = PlanStatus::kStepLimit;
+    result.message = "step cap of " + std::to_string(options_.max_steps) + " reached";
+  } else if (end == WalkEnd::kTimeLimit) {
+    result.status = PlanStatus::kTimeLimit;
+    result.message = "time limit reached before every target was sensed";
   }
+  result.path = MovesToPath(model, moves);
   budget.MarkBest();
+  const int steps = static_cast<int>(moves.size());
   result.stats.iterations = steps;
   result.stats.nodes_expanded = steps;
   result.stats.peak_nodes = steps + 1;
-  result.details = {{"steps", steps}, {"pruned_tree", g.pruned()}, {"sensing", options_.sensing}};
+  result.details = {{"steps", steps},
+                    {"pruned_tree", model.geometry().pruned()},
+                    {"sensing", options_.sensing}};
   return result;
 }
 

@@ -34,8 +34,34 @@ TreeGeometry::TreeGeometry(double turn_radius, double step_rad, TreeShape shape)
       dpsi_(step_rad),
       ds_(step_rad * turn_radius),
       chord_(2.0 * turn_radius * std::sin(step_rad / 2.0)),
+      cos_dpsi_(std::cos(step_rad)),
+      sin_dpsi_(std::sin(step_rad)),
+      cos_half_(std::cos(step_rad / 2.0)),
+      sin_half_(std::sin(step_rad / 2.0)),
       pruned_(shape == TreeShape::kPruned ||
               (shape == TreeShape::kAuto && step_rad < kPrunedBelowRad)) {}
+
+Frame Frame::FromPose(const Pose& p) { return {p.x, p.y, std::cos(p.heading), std::sin(p.heading)}; }
+
+Pose Frame::ToPose() const { return {x, y, WrapTwoPi(std::atan2(s, c))}; }
+
+Frame TreeGeometry::Child(const Frame& f, Move m) const {
+  switch (m) {
+    case Move::kLeft: {
+      // Chord at the mean heading psi + dpsi/2, then the heading turns by dpsi (§3.2.1).
+      const double mc = f.c * cos_half_ - f.s * sin_half_, ms = f.s * cos_half_ + f.c * sin_half_;
+      return {f.x + chord_ * mc, f.y + chord_ * ms, f.c * cos_dpsi_ - f.s * sin_dpsi_,
+              f.s * cos_dpsi_ + f.c * sin_dpsi_};
+    }
+    case Move::kRight: {
+      const double mc = f.c * cos_half_ + f.s * sin_half_, ms = f.s * cos_half_ - f.c * sin_half_;
+      return {f.x + chord_ * mc, f.y + chord_ * ms, f.c * cos_dpsi_ + f.s * sin_dpsi_,
+              f.s * cos_dpsi_ - f.c * sin_dpsi_};
+    }
+    default:
+      return {f.x + ds_ * f.c, f.y + ds_ * f.s, f.c, f.s};
+  }
+}
 
 Pose TreeGeometry::Child(const Pose& p, Move m) const {
   switch (m) {
@@ -69,6 +95,59 @@ TargetMask SenseAlong(const Scenario& scenario, const TreeGeometry& g, const Pos
       mask |= bit;
   }
   return mask;
+}
+
+TreeModel::TreeModel(const Scenario& scenario, double step_rad, TreeShape shape, SensingRule rule)
+    : scenario_(&scenario),
+      geometry_(scenario.vehicle.turn_radius, step_rad, shape),
+      rule_(rule),
+      all_(AllTargets(scenario.targets.size())),
+      rectangle_(scenario.sensor.is_rectangle()),
+      half_along_(scenario.sensor.is_rectangle() ? scenario.sensor.along_track() / 2.0 : 0.0),
+      half_cross_(scenario.sensor.is_rectangle() ? scenario.sensor.cross_track() / 2.0 : 0.0) {
+  for (const Eigen::Vector2d& t : scenario.targets) {
+    tx_.push_back(t.x());
+    ty_.push_back(t.y());
+  }
+}
+
+TargetMask TreeModel::SenseAtFrame(const Frame& f, TargetMask mask) const {
+  const size_t n = tx_.size();
+  for (size_t i = 0; i < n; ++i) {
+    const TargetMask bit = TargetMask{1} << i;
+    if (mask & bit) continue;
+    const double dx = tx_[i] - f.x, dy = ty_[i] - f.y;
+    const double bx = f.c * dx + f.s * dy, by = -f.s * dx + f.c * dy;
+    const bool inside = rectangle_ ? std::abs(bx) <= half_along_ && std::abs(by) <= half_cross_
+                                   : scenario_->sensor.Contains({bx, by});
+    if (inside) mask |= bit;
+  }
+  return mask;
+}
+
+NodeState TreeModel::Root() const {
+  NodeState n;
+  n.frame = Frame::FromPose(scenario_->start);
+  n.sensed = SenseAtFrame(n.frame, 0);
+  return n;
+}
+
+NodeState TreeModel::Step(const NodeState& n, Move m) const {
+  NodeState c;
+  c.frame = geometry_.Child(n.frame, m);
+  c.sensed = rule_ == SensingRule::kAlong
+                 ? SenseAlong(*scenario_, geometry_, n.frame.ToPose(), m, n.sensed)
+                 : SenseAtFrame(c.frame, n.sensed);
+  c.last = m;
+  c.before = n.last;
+  c.depth = n.depth + 1;
+  return c;
+}
+
+Path MovesToPath(const TreeModel& model, const std::vector<Move>& moves) {
+  Path path(model.scenario().start, model.geometry().turn_radius());
+  for (Move m : moves) path.Append(ToSegmentKind(m), model.ds());
+  return path;
 }
 
 }  // namespace sensepath::discrete

@@ -5,6 +5,7 @@
 // and fast; the seed path of LRTA* (§3.5.3) and the local planner of random branching (§3.4).
 
 #include <string>
+#include <vector>
 
 #include "sensepath/core/options.h"
 #include "sensepath/core/planner.h"
@@ -22,22 +23,27 @@ struct GreedyOptions {
   bool IsValid(std::string* error) const;
 };
 
-/// The state of a walk through the tree: pose, the last two moves (for the look-back) and the
-/// targets sensed so far.
-struct TreeWalker {
-  Pose pose;
-  Move last = Move::kNone;
-  Move before = Move::kNone;
-  TargetMask sensed = 0;
-};
-
 /// One greedy step toward `goal` (Algorithm 1, lines 5-6, with the §3.1.4 rule): the allowed
 /// child nearest the goal, or the other turn when that child's turn circle would never sense it.
-Move GreedyMove(const Scenario& scenario, const TreeGeometry& geometry, const TreeWalker& walker,
-                const Eigen::Vector2d& goal, bool special_case);
+Move GreedyMove(const TreeModel& model, const NodeState& node, const Eigen::Vector2d& goal,
+                bool special_case);
 
-/// Index of the unsensed target nearest the walker, or -1 when all are sensed.
-int NearestUnsensed(const Scenario& scenario, const TreeWalker& walker);
+/// Index of the unsensed target nearest the node, or -1 when all are sensed.
+int NearestUnsensed(const TreeModel& model, const NodeState& node);
+
+/// Why a walk stopped.
+enum class WalkEnd { kDone, kStepLimit, kTimeLimit };
+
+/// Algorithm 1 from `node`: greedy steps to the nearest unsensed target until every target is
+/// sensed, `max_steps` steps were taken or the budget's time is up (budget may be null).
+/// Appends the moves to `moves` and leaves `node` at the end of the walk.
+WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, int max_steps,
+                   Budget* budget, std::vector<Move>* moves);
+
+/// The overloaded SingleSource(P, R) of Algorithm 2: greedy steps toward the point `goal` until
+/// it lies inside the footprint, every target is sensed, or `max_steps` were taken.
+void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,
+                       bool special_case, int max_steps, std::vector<Move>* moves);
 
 class PotentialSinglePlanner : public Planner {
  public:

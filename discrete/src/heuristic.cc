@@ -1,0 +1,62 @@
+#include "sensepath/discrete/heuristic.h"
+
+#include <cmath>
+#include <limits>
+
+#include "sensepath/core/error.h"
+
+namespace sensepath::discrete {
+
+InitialHeuristic InitialHeuristicFromString(const std::string& name) {
+  if (name == "far") return InitialHeuristic::kFar;
+  if (name == "near") return InitialHeuristic::kNear;
+  if (name == "listing") return InitialHeuristic::kListing;
+  if (name == "table") return InitialHeuristic::kTable;
+  throw InputError("heuristic must be far, near, listing or table, not '" + name + "'");
+}
+
+double SensorWidth(const Footprint& sensor) {
+  return sensor.is_rectangle() ? sensor.cross_track() : 2.0 * sensor.reach();
+}
+
+double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const Frame& f,
+                            TargetMask sensed) {
+  if (sensed == model.all()) return 0.0;
+  const auto& targets = model.scenario().targets;
+  const double y_sensor = SensorWidth(model.scenario().sensor);
+  const double ds = model.ds();
+  const int n = static_cast<int>(targets.size());
+  // Nearest unsensed target N (first on ties, as the listing) and the farthest one.
+  int nearest = -1;
+  double d_near = std::numeric_limits<double>::infinity(), d_far = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (sensed & (TargetMask{1} << i)) continue;
+    const double d = std::hypot(f.x - targets[i].x(), f.y - targets[i].y());
+    if (d < d_near) {
+      d_near = d;
+      nearest = i;
+    }
+    d_far = std::max(d_far, d);
+  }
+  if (kind == InitialHeuristic::kFar) return std::max(0.0, d_far - 0.5 * y_sensor);
+  // F: the unsensed target farthest from N (first strictly greater, as the listing).
+  int farthest = -1;
+  double t_far = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (sensed & (TargetMask{1} << i)) continue;
+    const double t = (targets[nearest] - targets[i]).norm();
+    if (t > t_far) {
+      t_far = t;
+      farthest = i;
+    }
+  }
+  if (farthest < 0) return std::max(0.0, d_near - 0.5 * y_sensor);
+  const double first = kind == InitialHeuristic::kListing
+                           ? std::hypot(f.x - targets[farthest].x(), f.y - targets[farthest].y())
+                           : d_near;
+  const double a = std::max(0.0, first - (0.5 * y_sensor + ds));
+  const double b = std::max(0.0, t_far - 2.0 * (0.5 * y_sensor + ds));
+  return a + b;
+}
+
+}  // namespace sensepath::discrete

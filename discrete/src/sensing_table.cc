@@ -1,0 +1,141 @@
+#include "sensepath/discrete/sensing_table.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "sensepath/core/sense.h"
+
+namespace sensepath::discrete {
+namespace {
+
+constexpr uint8_t kUnreached = 255;
+
+}  // namespace
+
+SensingTable::SensingTable(const Config& config, const Footprint& sensor) : config_(config) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c = config.cell, e = config.extent;
+  n_ = static_cast<int>(std::ceil(2.0 * e / c));
+  config_.extent = e;
+  inv_cell_ = 1.0 / c;
+  ds_ = config.step_rad * config.turn_radius;
+  reach_ = sensor.reach();
+  const int states = config.pruned ? 9 : 1;
+  const size_t per_state = static_cast<size_t>(n_) * n_;
+  levels_.assign(per_state * states, kUnreached);
+  const double pad = c * std::sqrt(0.5);  // the cell's circumradius
+  auto centre = [&](int i) { return -e + (i + 0.5) * c; };
+  auto cell_of = [&](double v) { return static_cast<int>(std::floor((v + e) * inv_cell_)); };
+
+  std::vector<uint32_t> current, next;
+  auto mark = [&](int s, int ix, int iy, int level, std::vector<uint32_t>& list) {
+    const size_t idx = static_cast<size_t>(s) * per_state + static_cast<size_t>(iy) * n_ + ix;
+    if (levels_[idx] > level) {
+      levels_[idx] = static_cast<uint8_t>(level);
+      list.push_back(static_cast<uint32_t>(idx));
+    }
+  };
+
+  // Level 0: cells touching the footprint (the same for every look-back state).
+  const double box0 = reach_ + c;
+  const int lo0 = std::max(0, cell_of(-box0)), hi0 = std::min(n_ - 1, cell_of(box0));
+  for (int iy = lo0; iy <= hi0; ++iy)
+    for (int ix = lo0; ix <= hi0; ++ix)
+      if (sensor.Contains({centre(ix), centre(iy)}, pad))
+        for (int s = 0; s < states; ++s) mark(s, ix, iy, 0, current);
+
+  const TreeGeometry g(config.turn_radius, config.step_rad,
+                       config.pruned ? TreeShape::kPruned : TreeShape::kFull);
+  const Move moves[3] = {Move::kLeft, Move::kRight, Move::kStraight};
+  auto state_moves = [&](int s) {  // (last, before) of state s
+    return std::pair<Move, Move>{moves[s / 3], moves[s % 3]};
+  };
+  // Sensing along a step: level 1 also wherever a first allowed step sweeps the footprint.
+  std::vector<uint32_t> level1;
+  if (config.rule == SensingRule::kAlong) {
+    const double box1 = reach_ + ds_ + c;
+    const int lo = std::max(0, cell_of(-box1)), hi = std::min(n_ - 1, cell_of(box1));
+    for (int s = 0; s < states; ++s)
+      for (Move m : moves) {
+        if (config.pruned) {
+          const auto [last, before] = state_moves(s);
+          if (!g.Allowed(m, last, before)) continue;
+        }
+        for (int iy = lo; iy <= hi; ++iy)
+          for (int ix = lo; ix <= hi; ++ix)
+            if (FirstSensing(Pose{}, ToSegmentKind(m), ds_, config.turn_radius, sensor,
+                             {centre(ix), centre(iy)}, pad))
+              mark(s, ix, iy, 1, level1);
+      }
+  }
+
+  // Child frames in the parent's body frame: position c_m, heading change theta_m (§3.2.1).
+  const double chord = 2.0 * config.turn_radius * std::sin(config.step_rad / 2.0);
+  struct Xf { double cx, cy, cos_t, sin_t; };
+  const Xf xf[3] = {
+      {chord * std::cos(config.step_rad / 2), chord * std::sin(config.step_rad / 2),
+       std::cos(config.step_rad), std::sin(config.step_rad)},
+      {chord * std::cos(config.step_rad / 2), -chord * std::sin(config.step_rad / 2),
+       std::cos(config.step_rad), -std::sin(config.step_rad)},
+      {ds_, 0.0, 1.0, 0.0}};
+
+  for (int level = 1; !current.empty() && level < kUnreached; ++level) {
+    next.clear();
+    if (level == 1) next.swap(level1);
+    for (uint32_t idx : current) {
+      const int s_child = static_cast<int>(idx / per_state);
+      const size_t rem = idx % per_state;
+      const double qx = centre(static_cast<int>(rem % n_)), qy = centre(static_cast<int>(rem / n_));
+      for (int mi = 0; mi < 3; ++mi) {
+        // Pruned: the child state fixes its move m (= its last); the parent's last is the
+        // child's before. Full tree: one state, every move.
+        if (config.pruned && mi != s_child / 3) continue;
+        const Xf& t = xf[mi];
+        const double px = t.cx + t.cos_t * qx - t.sin_t * qy;
+        const double py = t.cy + t.sin_t * qx + t.cos_t * qy;
+        const int x0 = std::max(0, cell_of(px - pad)), x1 = std::min(n_ - 1, cell_of(px + pad));
+        const int y0 = std::max(0, cell_of(py - pad)), y1 = std::min(n_ - 1, cell_of(py + pad));
+        if (x0 > x1 || y0 > y1) continue;
+        for (int b = 0; b < (config.pruned ? 3 : 1); ++b) {
+          int s_parent = 0;
+          if (config.pruned) {
+            const Move parent_last = moves[s_child % 3];
+            if (!g.Allowed(moves[mi], parent_last, moves[b])) continue;
+            s_parent = (s_child % 3) * 3 + b;
+          }
+          for (int iy = y0; iy <= y1; ++iy)
+            for (int ix = x0; ix <= x1; ++ix) mark(s_parent, ix, iy, level, next);
+        }
+      }
+    }
+    if (!next.empty()) max_level_ = level;
+    current.swap(next);
+  }
+  build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::shared_ptr<const SensingTable> SensingTable::For(const TreeModel& model, double cell,
+                                                      double extent) {
+  Config config;
+  config.turn_radius = model.geometry().turn_radius();
+  config.step_rad = model.geometry().dpsi();
+  config.pruned = model.geometry().pruned();
+  config.rule = model.rule();
+  config.cell = cell;
+  config.extent = extent;
+  std::ostringstream key;
+  key << std::hexfloat << config.turn_radius << ' ' << config.step_rad << ' ' << config.pruned
+      << ' ' << static_cast<int>(config.rule) << ' ' << cell << ' ' << extent;
+  for (const auto& v : model.scenario().sensor.vertices()) key << ' ' << v.x() << ',' << v.y();
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const SensingTable>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[key.str()];
+  if (!slot) slot = std::make_shared<const SensingTable>(config, model.scenario().sensor);
+  return slot;
+}
+
+}  // namespace sensepath::discrete

@@ -11,7 +11,7 @@ sensepath_add_test(core_test
   LIBS sensepath::core sensepath_test_support)
 
 sensepath_add_test(discrete_test
-  SOURCES discrete/tree_test.cc discrete/potential_single_test.cc
+  SOURCES discrete/tree_test.cc discrete/potential_single_test.cc discrete/search_test.cc
   LIBS sensepath::discrete sensepath_test_support)
 
 sensepath_add_test(experiments_test

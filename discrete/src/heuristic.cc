@@ -31,7 +31,8 @@ double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const
   double d_near = std::numeric_limits<double>::infinity(), d_far = 0.0;
   for (int i = 0; i < n; ++i) {
     if (sensed & (TargetMask{1} << i)) continue;
-    const double d = std::hypot(f.x - targets[i].x(), f.y - targets[i].y());
+    const double dx = f.x - targets[i].x(), dy = f.y - targets[i].y();
+    const double d = std::sqrt(dx * dx + dy * dy);
     if (d < d_near) {
       d_near = d;
       nearest = i;
@@ -52,7 +53,8 @@ double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const
   }
   if (farthest < 0) return std::max(0.0, d_near - 0.5 * y_sensor);
   const double first = kind == InitialHeuristic::kListing
-                           ? std::hypot(f.x - targets[farthest].x(), f.y - targets[farthest].y())
+                           ? std::sqrt((f.x - targets[farthest].x()) * (f.x - targets[farthest].x()) +
+                                       (f.y - targets[farthest].y()) * (f.y - targets[farthest].y()))
                            : d_near;
   const double a = std::max(0.0, first - (0.5 * y_sensor + ds));
   const double b = std::max(0.0, t_far - 2.0 * (0.5 * y_sensor + ds));

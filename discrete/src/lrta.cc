@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <random>
 
 #include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_single.h"
@@ -43,68 +42,108 @@ namespace {
 constexpr uint32_t kInf = std::numeric_limits<uint32_t>::max();
 constexpr int32_t kNoNode = -1;
 
-// One node of the explored tree (~72 bytes). Children are created together, in the order
-// L, R, S of the allowed moves.
-struct LNode {
-  NodeState state;
-  uint32_t h = 0;
-  int32_t parent = kNoNode;
-  int32_t child[3] = {kNoNode, kNoNode, kNoNode};
+// The explored tree in two parallel arrays: the hot part a trial reads at every move (the
+// children's heuristics and links, kept in the parent so that one small record decides a move)
+// and the cold part read only when a node is expanded or a path is extracted. The children of
+// a node are allocated together as one block of three slots (siblings share a cache line);
+// blocks of deleted subtrees go to a free list, so there is no allocation per node.
+struct HotNode {
+  int32_t first_child = kNoNode;             ///< child k is node first_child + k
+  uint32_t child_h[3] = {kInf, kInf, kInf};  ///< h of each child (LRTA*'s learned estimates)
   uint8_t child_count = 0;
-  bool expanded = false;
+  uint8_t child_done = 0;  ///< bit k: child k senses every target
+};
+struct ColdNode {
+  NodeState state;
 };
 
-// Arena of nodes with a free list: deleting a subtree returns its slots for reuse.
 class NodeArena {
  public:
-  int32_t New() {
-    ++live_;
+  static constexpr int kBlock = 3;
+  /// A block for `count` children of `parent` (kNoNode for the root); returns its first node.
+  int32_t NewBlock(int32_t parent, int count) {
+    live_ += count;
     peak_ = std::max(peak_, live_);
-    ++created_;
+    created_ += count;
+    int32_t b;
     if (!free_.empty()) {
-      const int32_t i = free_.back();
+      b = free_.back();
       free_.pop_back();
-      nodes_[i] = LNode{};
-      return i;
+      for (int k = 0; k < kBlock; ++k) hot_[b * kBlock + k] = HotNode{};
+    } else {
+      b = static_cast<int32_t>(parent_.size());
+      parent_.push_back(kNoNode);
+      count_.push_back(0);
+      hot_.resize(hot_.size() + kBlock);
+      cold_.resize(cold_.size() + kBlock);
     }
-    nodes_.emplace_back();
-    return static_cast<int32_t>(nodes_.size() - 1);
+    parent_[b] = parent;
+    count_[b] = static_cast<uint8_t>(count);
+    return b * kBlock;
   }
-  LNode& operator[](int32_t i) { return nodes_[i]; }
+  HotNode& hot(int32_t i) { return hot_[i]; }
+  ColdNode& cold(int32_t i) { return cold_[i]; }
+  int32_t parent(int32_t i) const { return parent_[i / kBlock]; }
   /// Deletes the children of `i` and everything below them.
   void DeleteChildren(int32_t i) {
-    LNode& n = nodes_[i];
-    for (int k = 0; k < n.child_count; ++k) stack_.push_back(n.child[k]);
-    n.child_count = 0;
-    n.child[0] = n.child[1] = n.child[2] = kNoNode;
-    n.expanded = false;
+    HotNode& n = hot_[i];
+    if (n.first_child != kNoNode) stack_.push_back(n.first_child / kBlock);
+    n = HotNode{};
     while (!stack_.empty()) {
-      const int32_t j = stack_.back();
+      const int32_t b = stack_.back();
       stack_.pop_back();
-      const LNode& d = nodes_[j];
-      for (int k = 0; k < d.child_count; ++k) stack_.push_back(d.child[k]);
-      free_.push_back(j);
-      --live_;
+      for (int k = 0; k < count_[b]; ++k) {
+        const HotNode& d = hot_[b * kBlock + k];
+        if (d.first_child != kNoNode) stack_.push_back(d.first_child / kBlock);
+      }
+      live_ -= count_[b];
+      free_.push_back(b);
     }
   }
-  void Reserve(size_t n) { nodes_.reserve(n); free_.reserve(n / 4); }
+  void Reserve(size_t nodes) {
+    hot_.reserve(nodes);
+    cold_.reserve(nodes);
+    parent_.reserve(nodes / kBlock);
+    count_.reserve(nodes / kBlock);
+  }
   int64_t live() const { return live_; }
   int64_t peak() const { return peak_; }
   int64_t created() const { return created_; }
-  static constexpr int64_t kBytesPerNode = sizeof(LNode) + sizeof(int32_t);
+  /// Memory per live node: hot and cold records, and per block its parent, count and a
+  /// free-list slot, shared by the (usually 2-3) nodes of the block.
+  static constexpr int64_t kBytesPerNode =
+      sizeof(HotNode) + sizeof(ColdNode) + (sizeof(int32_t) * 2 + 1) / 2;
 
  private:
-  std::vector<LNode> nodes_;
+  std::vector<HotNode> hot_;
+  std::vector<ColdNode> cold_;
+  std::vector<int32_t> parent_;  ///< per block
+  std::vector<uint8_t> count_;   ///< per block
   std::vector<int32_t> free_;
   std::vector<int32_t> stack_;
   int64_t live_ = 0, peak_ = 0, created_ = 0;
+};
+
+// splitmix64: a small, fast, fully specified generator for the tie-breaking draws.
+class SplitMix {
+ public:
+  explicit SplitMix(uint64_t seed) : x_(seed) {}
+  double Uniform() {
+    uint64_t z = (x_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+
+ private:
+  uint64_t x_;
 };
 
 class LrtaSearch {
  public:
   LrtaSearch(const TreeModel& model, const LrtaOptions& o, uint64_t seed)
       : model_(model),
-        options_(o),
         kind_(InitialHeuristicFromString(o.heuristic)),
         prose_cull_(o.cull == "prose"),
         ds_(static_cast<uint32_t>(model.ds())),
@@ -127,30 +166,32 @@ class LrtaSearch {
     return static_cast<uint32_t>(steps) * ds_;
   }
 
-  int32_t NewNode(const NodeState& s, int32_t parent) {
-    const int32_t i = arena_.New();
-    LNode& n = arena_[i];
-    n.state = s;
-    n.parent = parent;
-    n.h = InitialH(s);
+  int32_t NewRoot() {
+    const int32_t i = arena_.NewBlock(kNoNode, 1);
+    arena_.cold(i).state = model_.Root();
+    root_h_ = InitialH(arena_.cold(i).state);
     return i;
   }
 
-  void Terminate(int32_t i) {
-    arena_.DeleteChildren(i);
-    arena_[i].h = kInf;
-  }
+  // The h of node i, held in its parent's slot (or root_h_ for the root).
+  uint32_t& H(int32_t parent, int slot) { return parent == kNoNode ? root_h_ : arena_.hot(parent).child_h[slot]; }
 
   void Expand(int32_t i) {
-    const NodeState s = arena_[i].state;
-    int32_t kids[3];
-    int k = 0;
+    const NodeState s = arena_.cold(i).state;
+    Move moves[3];
+    int count = 0;
     for (Move m : {Move::kLeft, Move::kRight, Move::kStraight})
-      if (model_.Allowed(s, m)) kids[k++] = NewNode(model_.Step(s, m), i);
-    LNode& n = arena_[i];  // NewNode may have moved the vector
-    for (int j = 0; j < k; ++j) n.child[j] = kids[j];
-    n.child_count = static_cast<uint8_t>(k);
-    n.expanded = true;
+      if (model_.Allowed(s, m)) moves[count++] = m;
+    const int32_t first = arena_.NewBlock(i, count);
+    HotNode& n = arena_.hot(i);
+    n.first_child = first;
+    n.child_count = static_cast<uint8_t>(count);
+    for (int k = 0; k < count; ++k) {
+      ColdNode& cold = arena_.cold(first + k);
+      cold.state = model_.Step(s, moves[k]);
+      n.child_h[k] = InitialH(cold.state);
+      if (cold.state.sensed == model_.all()) n.child_done |= static_cast<uint8_t>(1u << k);
+    }
   }
 
   // The listing's CKnot::m_ChooseDir: a chain of running minima over h[0..n-1] (a later equal
@@ -167,82 +208,93 @@ class LrtaSearch {
         best = h[i];
         i1 = i;
       }
-    const double value = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+    const double value = rng_.Uniform();
     if (best == last && best == next) return value < 1.0 / 3.0 ? i3 : value > 2.0 / 3.0 ? i2 : i1;
     if (next == best) return value > 0.5 ? i2 : i1;
     return i1;
   }
 
-  // One LRTA* move from node i at depth `count` (Algorithm 3 lines 5-12 and the culling of
-  // §3.5.3). Returns the child moved to, or kNoNode; `delta_h` as the listing counts it.
-  int32_t Move1(int32_t i, int count, int best, uint32_t* delta_h) {
+  // One LRTA* move from node i (the `slot`-th child of `parent`) at depth `count` (Algorithm 3
+  // lines 5-12 and the culling of §3.5.3). Returns the child moved to (and its slot), or
+  // kNoNode; `delta_h` as the listing counts it (1 on every early return).
+  int32_t Move1(int32_t parent, int slot, int32_t i, int count, int best, int* child_slot,
+                uint32_t* delta_h) {
     *delta_h = 1;
-    if (arena_[i].h == kInf) return kNoNode;
+    if (H(parent, slot) == kInf) return kNoNode;
     if (count >= best) {
-      Terminate(i);
+      arena_.DeleteChildren(i);
+      H(parent, slot) = kInf;
       return kNoNode;
     }
-    if (!arena_[i].expanded) Expand(i);
-    LNode& n = arena_[i];
-    uint32_t h[3] = {kInf, kInf, kInf};
+    if (arena_.hot(i).child_count == 0) Expand(i);  // may move the arrays: take references after it
+    uint32_t& my_h = H(parent, slot);
+    HotNode& n = arena_.hot(i);
     const double best_ft = static_cast<double>(best) * ds_;
     // prose: child at depth count+1; listing: (h + count dS - dS) > best dS.
     const double depth_ft = prose_cull_ ? static_cast<double>(count + 1) * ds_
                                         : static_cast<double>(count) * ds_ - model_.ds();
     bool all_inf = true;
     for (int k = 0; k < n.child_count; ++k) {
-      LNode& c = arena_[n.child[k]];
-      if (c.h != kInf && static_cast<double>(c.h) + depth_ft > best_ft) Terminate(n.child[k]);
-      h[k] = c.h;
-      all_inf = all_inf && c.h == kInf;
+      if (n.child_h[k] != kInf && static_cast<double>(n.child_h[k]) + depth_ft > best_ft) {
+        arena_.DeleteChildren(n.first_child + k);
+        n.child_h[k] = kInf;
+      }
+      all_inf = all_inf && n.child_h[k] == kInf;
     }
     if (all_inf) {  // a dead end: terminate and let the parent see h = infinity
-      Terminate(i);
+      arena_.DeleteChildren(i);
+      my_h = kInf;
       return kNoNode;
     }
-    const int dir = ChooseDir(h, n.child_count);
-    const int64_t old_h = n.h;
-    n.h = ds_ + h[dir];
-    *delta_h = static_cast<uint32_t>(std::llabs(static_cast<int64_t>(n.h) - old_h));
-    return n.child[dir];
+    const int dir = ChooseDir(n.child_h, n.child_count);
+    const int64_t old_h = my_h;
+    my_h = ds_ + n.child_h[dir];
+    *delta_h = static_cast<uint32_t>(std::llabs(static_cast<int64_t>(my_h) - old_h));
+    *child_slot = dir;
+    return n.first_child + dir;
   }
 
   // §3.5.5, done as the prose says (the listing's version never terminates a node).
-  void Clean(int32_t i, int count, int best) {
-    LNode& n = arena_[i];
+  void Clean(int32_t parent, int slot, int32_t i, int count, int best) {
     if (count > best) {
       arena_.DeleteChildren(i);
-      if (arena_[i].state.sensed != model_.all()) arena_[i].h = kInf;
+      if (arena_.cold(i).state.sensed != model_.all()) H(parent, slot) = kInf;
       return;
     }
-    if (!n.expanded) return;
+    if (arena_.hot(i).child_count == 0) return;
     bool all_inf = true;
-    for (int k = 0; k < arena_[i].child_count; ++k) {
-      const int32_t c = arena_[i].child[k];
-      Clean(c, count + 1, best);
-      all_inf = all_inf && arena_[c].h == kInf;
+    const int n = arena_.hot(i).child_count;
+    for (int k = 0; k < n; ++k) {
+      if (arena_.hot(i).child_h[k] != kInf) Clean(i, k, arena_.hot(i).first_child + k, count + 1, best);
+      all_inf = all_inf && arena_.hot(i).child_h[k] == kInf;
     }
-    if (all_inf && arena_[i].child_count > 0) Terminate(i);
+    if (all_inf && n > 0) {
+      arena_.DeleteChildren(i);
+      H(parent, slot) = kInf;
+    }
   }
+
+  bool Sensed(int32_t i) { return arena_.cold(i).state.sensed == model_.all(); }
 
   std::vector<Move> PathTo(int32_t i) {
     std::vector<Move> moves;
-    for (; arena_[i].parent != kNoNode; i = arena_[i].parent) moves.push_back(arena_[i].state.last);
+    for (; arena_.parent(i) != kNoNode; i = arena_.parent(i)) moves.push_back(arena_.cold(i).state.last);
     std::reverse(moves.begin(), moves.end());
     return moves;
   }
 
   NodeArena& arena() { return arena_; }
+  uint32_t root_h() const { return root_h_; }
 
  private:
   const TreeModel& model_;
-  const LrtaOptions& options_;
   InitialHeuristic kind_;
   bool prose_cull_;
   uint32_t ds_;
-  std::mt19937_64 rng_;
+  SplitMix rng_;
   std::shared_ptr<const SensingTable> table_;
   NodeArena arena_;
+  uint32_t root_h_ = 0;
 };
 
 }  // namespace
@@ -258,15 +310,17 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
   // The seed path (§3.5.3): potential-single, so a feasible path exists at any moment.
   std::vector<Move> best_moves;
   NodeState walker = model.Root();
+  // Not under the budget: the seed path is what a tiny time limit returns.
   const WalkEnd seed_end = GreedyWalk(model, walker, options_.special_case, options_.max_depth,
-                                      &budget, &best_moves);
+                                      nullptr, &best_moves);
   const bool seed_ok = seed_end == WalkEnd::kDone;
   int best = seed_ok ? static_cast<int>(best_moves.size()) : options_.max_depth;
   const int seed_steps = static_cast<int>(best_moves.size());
   if (!seed_ok) best_moves.clear();
+  bool have_best = seed_ok;
   budget.MarkBest();
 
-  const int32_t root = search.NewNode(model.Root(), kNoNode);
+  const int32_t root = search.NewRoot();
   const bool nilrta = options_.stop == "run_limit";
   int64_t trials = 0, since_best = 0;
   uint64_t total_dh = 1;
@@ -284,7 +338,7 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
       result.message = "tree node limit reached; best path so far";
       break;
     }
-    if (search.arena()[root].h == kInf) {  // the whole tree is culled: nothing shorter exists
+    if (search.root_h() == kInf) {  // the whole tree is culled: nothing shorter exists
       exhausted = true;
       converged = true;
       break;
@@ -292,22 +346,28 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
     ++trials;
     ++since_best;
     int count = 0;
-    int32_t cur = root;
-    bool all_sensed = search.arena()[root].state.sensed == model.all();
+    int32_t cur = root, parent = kNoNode;
+    int slot = 0;
+    bool all_sensed = search.Sensed(root);
     total_dh = 0;
     while (!all_sensed && cur != kNoNode && count < best) {
       uint32_t dh = 0;
-      cur = search.Move1(cur, count, best, &dh);
+      int child_slot = 0;
+      const int32_t next = search.Move1(parent, slot, cur, count, best, &child_slot, &dh);
+      parent = cur;
+      slot = child_slot;
+      cur = next;
       total_dh += dh;
-      if (cur != kNoNode) all_sensed = search.arena()[cur].state.sensed == model.all();
+      if (cur != kNoNode) all_sensed = (search.arena().hot(parent).child_done >> slot) & 1u;
       ++count;
     }
-    if (all_sensed && (count < best || best_moves.empty())) {
+    if (all_sensed && (count < best || !have_best)) {
       best = count;
+      have_best = true;
       best_moves = search.PathTo(cur);
       since_best = 0;
       budget.MarkBest();
-      if (options_.clean_tree) search.Clean(root, 0, best);
+      if (options_.clean_tree) search.Clean(kNoNode, 0, root, 0, best);
     }
     if (total_dh == 0) {
       converged = true;
@@ -316,7 +376,7 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
     if (nilrta && since_best >= options_.run_limit) break;
   }
 
-  if (best_moves.empty() && result.status == PlanStatus::kOk) {
+  if (!have_best && result.status == PlanStatus::kOk) {
     result.status = PlanStatus::kFailed;
     result.message = "no path within max_depth senses every target";
   }

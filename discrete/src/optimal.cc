@@ -117,7 +117,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   std::vector<Move> seed_moves;
   NodeState walker = model.Root();
   const bool seed_ok = GreedyWalk(model, walker, options_.special_case, options_.max_depth,
-                                  &budget, &seed_moves) == WalkEnd::kDone;
+                                  nullptr, &seed_moves) == WalkEnd::kDone;
   int upper = seed_ok ? static_cast<int>(seed_moves.size()) : options_.max_depth + 1;
   budget.MarkBest();
 

@@ -40,7 +40,6 @@ Move GreedyMove(const TreeModel& model, const NodeState& node, const Eigen::Vect
                 bool special_case) {
   const TreeGeometry& g = model.geometry();
   Move best = Move::kStraight;
-  Frame best_frame;
   double best_d = std::numeric_limits<double>::infinity();
   for (Move m : {Move::kLeft, Move::kRight, Move::kStraight}) {
     if (!model.Allowed(node, m)) continue;
@@ -50,10 +49,16 @@ Move GreedyMove(const TreeModel& model, const NodeState& node, const Eigen::Vect
     if (d < best_d) {
       best_d = d;
       best = m;
-      best_frame = child;
     }
   }
-  if (!special_case || best == Move::kStraight) return best;
+  return special_case ? AvoidBlindTurn(model, node, best, goal) : best;
+}
+
+Move AvoidBlindTurn(const TreeModel& model, const NodeState& node, Move best,
+                    const Eigen::Vector2d& goal) {
+  if (best == Move::kStraight) return best;
+  const TreeGeometry& g = model.geometry();
+  const Frame best_frame = g.Child(node.frame, best);
   // §3.1.4: circling about a centre c senses only the annulus swept by the footprint; the disc
   // of radius dist(c, footprint) is never sensed. If the goal lies in it, turn the other way
   // (or go straight when the look-back forbids the other turn) until the centre has moved off.

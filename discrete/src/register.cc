@@ -1,7 +1,9 @@
 #include "sensepath/discrete/register.h"
 
+#include "sensepath/discrete/branch.h"
 #include "sensepath/discrete/lrta.h"
 #include "sensepath/discrete/optimal.h"
+#include "sensepath/discrete/potential_multi.h"
 #include "sensepath/discrete/potential_single.h"
 
 namespace sensepath::discrete {
@@ -9,6 +11,14 @@ namespace sensepath::discrete {
 void RegisterDiscretePlanners(PlannerRegistry& registry) {
   registry.Add<PotentialSinglePlanner>(
       "potential-single", "single-source potential field: greedy to the nearest target (§3.3.1)");
+  registry.Add<PotentialMultiPlanner>(
+      "potential-multi", "multi-source potential field F = sum (1 + cos g_i) d_i (§3.3.2)");
+  registry.Add<BranchPlanner>(
+      "branch-single", "random branching from the single-source path (§3.4, Algorithm 2)");
+  BranchOptions multi;
+  multi.field = "multi";
+  registry.Add<BranchPlanner>(
+      "branch-multi", "random branching from the multi-source path (§3.4)", multi);
   registry.Add<LrtaPlanner>("lrta", "LRTA* tree search until no heuristic changes (§3.5)");
   LrtaOptions nilrta;
   nilrta.stop = "run_limit";

@@ -28,6 +28,12 @@ struct GreedyOptions {
 Move GreedyMove(const TreeModel& model, const NodeState& node, const Eigen::Vector2d& goal,
                 bool special_case);
 
+/// The §3.1.4 rule alone: `best` unless it is a turn whose circle (after the step) holds
+/// `goal` in the disc the footprint never sweeps; then the other turn, or straight when the
+/// look-back forbids it.
+Move AvoidBlindTurn(const TreeModel& model, const NodeState& node, Move best,
+                    const Eigen::Vector2d& goal);
+
 /// Index of the unsensed target nearest the node, or -1 when all are sensed.
 int NearestUnsensed(const TreeModel& model, const NodeState& node);
 

@@ -1,0 +1,40 @@
+#pragma once
+// Multi-source potential field (thesis §3.3.2): every unsensed target pulls with the forcing
+// function F = sum_i (1 + cos gamma_i) d_i (d_i the vector to target i, gamma_i its angle off
+// the heading), so targets ahead pull harder than targets behind; the vehicle moves to the
+// child nearest the point p + F. Degenerate cases of the prose (F = 0: every target straight
+// behind, or the vehicle on the bisector of two targets) fall back to the nearest target's pull
+// for that step, the "never let the force be zero" remedy the thesis mentions; the §3.1.4
+// turn-circle rule is applied with respect to the nearest target. The method has no
+// convergence guarantee, so a step cap ends it with status kStepLimit.
+
+#include <vector>
+
+#include "sensepath/core/planner.h"
+#include "sensepath/discrete/potential_single.h"
+
+namespace sensepath::discrete {
+
+/// One multi-source step from `node`; `degenerate` is set when F vanished.
+Move MultiSourceMove(const TreeModel& model, const NodeState& node, bool special_case,
+                     bool* degenerate);
+
+/// Multi-source steps from `node` until every target is sensed, `max_steps` steps or the
+/// budget's time (budget may be null). Appends the moves; counts degenerate steps.
+WalkEnd MultiSourceWalk(const TreeModel& model, NodeState& node, bool special_case,
+                        int max_steps, Budget* budget, std::vector<Move>* moves,
+                        int* degenerate_steps);
+
+class PotentialMultiPlanner : public Planner {
+ public:
+  using Options = GreedyOptions;
+  PotentialMultiPlanner(std::string name, Options options)
+      : Planner(std::move(name)), options_(std::move(options)) {}
+
+ private:
+  PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
+                    Budget& budget) const override;
+  Options options_;
+};
+
+}  // namespace sensepath::discrete

@@ -1,0 +1,78 @@
+#include "sensepath/discrete/potential_multi.h"
+
+#include <cmath>
+
+namespace sensepath::discrete {
+
+Move MultiSourceMove(const TreeModel& model, const NodeState& node, bool special_case,
+                     bool* degenerate) {
+  const auto& targets = model.scenario().targets;
+  const Frame& f = node.frame;
+  double fx = 0, fy = 0, scale = 0;
+  for (int i = 0; i < model.target_count(); ++i) {
+    if (node.sensed & (TargetMask{1} << i)) continue;
+    const double dx = targets[i].x() - f.x, dy = targets[i].y() - f.y;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    if (d == 0) continue;
+    const double w = 1.0 + (f.c * dx + f.s * dy) / d;  // 1 + cos(gamma_i)
+    fx += w * dx;
+    fy += w * dy;
+    scale += d;
+  }
+  const int nearest = NearestUnsensed(model, node);
+  const Eigen::Vector2d& near_target = targets[nearest];
+  *degenerate = std::hypot(fx, fy) <= 1e-9 * std::max(scale, 1.0);
+  if (*degenerate) return GreedyMove(model, node, near_target, special_case);
+  const Move m = GreedyMove(model, node, {f.x + fx, f.y + fy}, false);
+  return special_case ? AvoidBlindTurn(model, node, m, near_target) : m;
+}
+
+WalkEnd MultiSourceWalk(const TreeModel& model, NodeState& node, bool special_case,
+                        int max_steps, Budget* budget, std::vector<Move>* moves,
+                        int* degenerate_steps) {
+  int steps = 0;
+  while (node.sensed != model.all()) {
+    if (steps >= max_steps) return WalkEnd::kStepLimit;
+    if (budget && budget->TimeUp()) return WalkEnd::kTimeLimit;
+    bool degenerate = false;
+    const Move m = MultiSourceMove(model, node, special_case, &degenerate);
+    *degenerate_steps += degenerate;
+    node = model.Step(node, m);
+    moves->push_back(m);
+    ++steps;
+  }
+  return WalkEnd::kDone;
+}
+
+PlanResult PotentialMultiPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                         Budget& budget) const {
+  const TreeModel model(scenario, options.step_rad, TreeShapeFromString(options_.tree),
+                        SensingRuleFromString(options_.sensing));
+  PlanResult result;
+  std::vector<Move> moves;
+  NodeState node = model.Root();
+  int degenerate = 0;
+  const WalkEnd end = MultiSourceWalk(model, node, options_.special_case, options_.max_steps,
+                                      &budget, &moves, &degenerate);
+  if (end == WalkEnd::kStepLimit) {
+    result.status = PlanStatus::kStepLimit;
+    result.message = "step cap of " + std::to_string(options_.max_steps) +
+                     " reached (the multi-source field need not converge, §3.3.2)";
+  } else if (end == WalkEnd::kTimeLimit) {
+    result.status = PlanStatus::kTimeLimit;
+    result.message = "time limit reached before every target was sensed";
+  }
+  result.path = MovesToPath(model, moves);
+  budget.MarkBest();
+  const int steps = static_cast<int>(moves.size());
+  result.stats.iterations = steps;
+  result.stats.nodes_expanded = steps;
+  result.stats.peak_nodes = steps + 1;
+  result.details = {{"steps", steps},
+                    {"degenerate_steps", degenerate},
+                    {"pruned_tree", model.geometry().pruned()},
+                    {"sensing", options_.sensing}};
+  return result;
+}
+
+}  // namespace sensepath::discrete

@@ -50,6 +50,9 @@ constexpr int32_t kNoNode = -1;
 struct HotNode {
   int32_t first_child = kNoNode;             ///< child k is node first_child + k
   uint32_t child_h[3] = {kInf, kInf, kInf};  ///< h of each child (LRTA*'s learned estimates)
+  /// first_child of each child: only a prefetch hint (a stale value costs a wasted prefetch),
+  /// so a trial has the records two levels down in flight while it reads the next one.
+  int32_t grand[3] = {kNoNode, kNoNode, kNoNode};
   uint8_t child_count = 0;
   uint8_t child_done = 0;  ///< bit k: child k senses every target
 };
@@ -100,6 +103,19 @@ class NodeArena {
       free_.push_back(b);
     }
   }
+  /// Empties the arena but keeps its memory, unless that exceeds `keep_bytes`.
+  void Clear(size_t keep_bytes) {
+    if (hot_.capacity() * (sizeof(HotNode) + sizeof(ColdNode)) > keep_bytes) {
+      *this = NodeArena();
+      return;
+    }
+    hot_.clear();
+    cold_.clear();
+    parent_.clear();
+    count_.clear();
+    free_.clear();
+    live_ = peak_ = created_ = 0;
+  }
   void Reserve(size_t nodes) {
     hot_.reserve(nodes);
     cold_.reserve(nodes);
@@ -147,14 +163,15 @@ class LrtaSearch {
         kind_(InitialHeuristicFromString(o.heuristic)),
         prose_cull_(o.cull == "prose"),
         ds_(static_cast<uint32_t>(model.ds())),
-        rng_(seed) {
+        rng_(seed),
+        initial_(kind_ == InitialHeuristic::kTable ? InitialHeuristic::kNear : kind_, model) {
     if (kind_ == InitialHeuristic::kTable) table_ = SensingTable::For(model, o.table_cell);
   }
 
   uint32_t InitialH(const NodeState& s) const {
     if (s.sensed == model_.all()) return 0;
     if (kind_ != InitialHeuristic::kTable)
-      return static_cast<uint32_t>(InitialHeuristicFeet(kind_, model_, s.frame, s.sensed));
+      return static_cast<uint32_t>(initial_(s.frame, s.sensed));
     const int st = table_->StateIndex(s.last, s.before);
     int steps = 0;
     const auto& targets = model_.scenario().targets;
@@ -226,7 +243,10 @@ class LrtaSearch {
       H(parent, slot) = kInf;
       return kNoNode;
     }
-    if (arena_.hot(i).child_count == 0) Expand(i);  // may move the arrays: take references after it
+    if (arena_.hot(i).child_count == 0) {
+      Expand(i);  // may move the arrays: take references after it
+      if (parent != kNoNode) arena_.hot(parent).grand[slot] = arena_.hot(i).first_child;
+    }
     uint32_t& my_h = H(parent, slot);
     HotNode& n = arena_.hot(i);
     const double best_ft = static_cast<double>(best) * ds_;
@@ -247,6 +267,7 @@ class LrtaSearch {
       return kNoNode;
     }
     const int dir = ChooseDir(n.child_h, n.child_count);
+    if (n.grand[dir] != kNoNode) __builtin_prefetch(&arena_.hot(n.grand[dir]));
     const int64_t old_h = my_h;
     my_h = ds_ + n.child_h[dir];
     *delta_h = static_cast<uint32_t>(std::llabs(static_cast<int64_t>(my_h) - old_h));
@@ -292,8 +313,18 @@ class LrtaSearch {
   bool prose_cull_;
   uint32_t ds_;
   SplitMix rng_;
+  InitialHeuristicEvaluator initial_;
   std::shared_ptr<const SensingTable> table_;
-  NodeArena arena_;
+  // One arena per thread, reused from plan to plan so that a batch does not pay the page
+  // faults of fresh memory for every scenario (the listing's malloc reuses memory the same way);
+  // emptied at the start of each plan and released when it grew beyond kKeepBytes.
+  static constexpr size_t kKeepBytes = size_t{256} << 20;
+  NodeArena& arena_ = ThreadArena();
+  static NodeArena& ThreadArena() {
+    static thread_local NodeArena arena;
+    arena.Clear(kKeepBytes);
+    return arena;
+  }
   uint32_t root_h_ = 0;
 };
 

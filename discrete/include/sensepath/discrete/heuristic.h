@@ -15,6 +15,7 @@
 // 1082 ft vs 0.5 y = 1000 ft) are admissible in that sense; kListing is not.
 
 #include <string>
+#include <vector>
 
 #include "sensepath/discrete/tree.h"
 
@@ -31,5 +32,20 @@ double SensorWidth(const Footprint& sensor);
 /// The estimate of `kind` (not kTable) at a node at `frame` with `sensed` targets, in feet.
 double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const Frame& frame,
                             TargetMask sensed);
+
+/// The same estimates with the target-to-target distances computed once per scenario (the
+/// form the searches use; InitialHeuristicFeet is its plain reference).
+class InitialHeuristicEvaluator {
+ public:
+  InitialHeuristicEvaluator(InitialHeuristic kind, const TreeModel& model);
+  double operator()(const Frame& frame, TargetMask sensed) const;
+
+ private:
+  InitialHeuristic kind_;
+  TargetMask all_;
+  int n_;
+  double half_width_, ds_;
+  std::vector<double> tx_, ty_, pair_;
+};
 
 }  // namespace sensepath::discrete

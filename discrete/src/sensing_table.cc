@@ -19,11 +19,53 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor) : conf
   const auto t0 = std::chrono::steady_clock::now();
   const double c = config.cell, e = config.extent;
   n_ = static_cast<int>(std::ceil(2.0 * e / c));
-  config_.extent = e;
   inv_cell_ = 1.0 / c;
   ds_ = config.step_rad * config.turn_radius;
   reach_ = sensor.reach();
-  const int states = config.pruned ? 9 : 1;
+  const TreeGeometry g(config.turn_radius, config.step_rad,
+                       config.pruned ? TreeShape::kPruned : TreeShape::kFull);
+  const Move mv[3] = {Move::kLeft, Move::kRight, Move::kStraight};
+  constexpr int kL = 0, kR = 1, kS = 2;
+
+  // Stored look-back states (last, before) and the code of every state: stored index * 2 +
+  // mirrored. A state with opposite turns (L after R within two steps) never occurs in the
+  // pruned tree; it maps to (last, S), whose moves are a superset, so the bound stays a bound.
+  std::vector<std::pair<int, int>> reps;
+  bool symmetric = true;
+  for (const auto& v : sensor.vertices()) {
+    bool found = false;
+    for (const auto& w : sensor.vertices())
+      found = found || (std::abs(w.x() - v.x()) < 1e-9 && std::abs(w.y() + v.y()) < 1e-9);
+    symmetric = symmetric && found;
+  }
+  if (!config.pruned) {
+    reps = {{kS, kS}};
+  } else {
+    for (int l = 0; l < 3; ++l)
+      for (int b = 0; b < 3; ++b) {
+        const bool opposite = (l == kL && b == kR) || (l == kR && b == kL);
+        if (opposite) continue;
+        const bool right = l == kR || (l == kS && b == kR);
+        if (symmetric && right) continue;
+        reps.push_back({l, b});
+      }
+    for (int l = 0; l < 3; ++l)
+      for (int b = 0; b < 3; ++b) {
+        int cl = l, cb = b;
+        if ((l == kL && b == kR) || (l == kR && b == kL)) cb = kS;
+        bool mirrored = false;
+        if (symmetric && (cl == kR || (cl == kS && cb == kR))) {
+          mirrored = true;
+          auto swap = [&](int m) { return m == kL ? kR : m == kR ? kL : m; };
+          cl = swap(cl);
+          cb = swap(cb);
+        }
+        int idx = 0;
+        while (reps[idx] != std::pair<int, int>{cl, cb}) ++idx;
+        state_code_[l * 3 + b] = idx * 2 + (mirrored ? 1 : 0);
+      }
+  }
+  const int states = static_cast<int>(reps.size());
   const size_t per_state = static_cast<size_t>(n_) * n_;
   levels_.assign(per_state * states, kUnreached);
   const double pad = c * std::sqrt(0.5);  // the cell's circumradius
@@ -47,29 +89,22 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor) : conf
       if (sensor.Contains({centre(ix), centre(iy)}, pad))
         for (int s = 0; s < states; ++s) mark(s, ix, iy, 0, current);
 
-  const TreeGeometry g(config.turn_radius, config.step_rad,
-                       config.pruned ? TreeShape::kPruned : TreeShape::kFull);
-  const Move moves[3] = {Move::kLeft, Move::kRight, Move::kStraight};
-  auto state_moves = [&](int s) {  // (last, before) of state s
-    return std::pair<Move, Move>{moves[s / 3], moves[s % 3]};
-  };
-  // Sensing along a step: level 1 also wherever a first allowed step sweeps the footprint.
+  // Sensing along a step: level 1 also wherever an allowed first step sweeps the footprint.
   std::vector<uint32_t> level1;
   if (config.rule == SensingRule::kAlong) {
     const double box1 = reach_ + ds_ + c;
     const int lo = std::max(0, cell_of(-box1)), hi = std::min(n_ - 1, cell_of(box1));
-    for (int s = 0; s < states; ++s)
-      for (Move m : moves) {
-        if (config.pruned) {
-          const auto [last, before] = state_moves(s);
-          if (!g.Allowed(m, last, before)) continue;
-        }
-        for (int iy = lo; iy <= hi; ++iy)
-          for (int ix = lo; ix <= hi; ++ix)
-            if (FirstSensing(Pose{}, ToSegmentKind(m), ds_, config.turn_radius, sensor,
-                             {centre(ix), centre(iy)}, pad))
-              mark(s, ix, iy, 1, level1);
-      }
+    for (int m = 0; m < 3; ++m) {
+      std::vector<std::pair<int, int>> swept;
+      for (int iy = lo; iy <= hi; ++iy)
+        for (int ix = lo; ix <= hi; ++ix)
+          if (FirstSensing(Pose{}, ToSegmentKind(mv[m]), ds_, config.turn_radius, sensor,
+                           {centre(ix), centre(iy)}, pad))
+            swept.push_back({ix, iy});
+      for (int s = 0; s < states; ++s)
+        if (!config.pruned || g.Allowed(mv[m], mv[reps[s].first], mv[reps[s].second]))
+          for (const auto& [ix, iy] : swept) mark(s, ix, iy, 1, level1);
+    }
   }
 
   // Child frames in the parent's body frame: position c_m, heading change theta_m (§3.2.1).
@@ -89,25 +124,36 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor) : conf
       const int s_child = static_cast<int>(idx / per_state);
       const size_t rem = idx % per_state;
       const double qx = centre(static_cast<int>(rem % n_)), qy = centre(static_cast<int>(rem / n_));
-      for (int mi = 0; mi < 3; ++mi) {
-        // Pruned: the child state fixes its move m (= its last); the parent's last is the
-        // child's before. Full tree: one state, every move.
-        if (config.pruned && mi != s_child / 3) continue;
-        const Xf& t = xf[mi];
+      for (int m = 0; m < 3; ++m) {
+        // Pruned: the child's state fixes the move into it (its last) and the parent's last
+        // (its before). Full tree: one state, every move.
+        if (config.pruned && m != reps[s_child].first) continue;
+        const Xf& t = xf[m];
         const double px = t.cx + t.cos_t * qx - t.sin_t * qy;
         const double py = t.cy + t.sin_t * qx + t.cos_t * qy;
         const int x0 = std::max(0, cell_of(px - pad)), x1 = std::min(n_ - 1, cell_of(px + pad));
-        const int y0 = std::max(0, cell_of(py - pad)), y1 = std::min(n_ - 1, cell_of(py + pad));
-        if (x0 > x1 || y0 > y1) continue;
+        if (x0 > x1) continue;
         for (int b = 0; b < (config.pruned ? 3 : 1); ++b) {
           int s_parent = 0;
+          double sy = py;
           if (config.pruned) {
-            const Move parent_last = moves[s_child % 3];
-            if (!g.Allowed(moves[mi], parent_last, moves[b])) continue;
-            s_parent = (s_child % 3) * 3 + b;
+            const int l = reps[s_child].second;
+            if ((l == kL && b == kR) || (l == kR && b == kL)) continue;  // never in the tree
+            if (!g.Allowed(mv[m], mv[l], mv[b])) continue;
+            const int code = state_code_[l * 3 + b];
+            s_parent = code >> 1;
+            if (code & 1) sy = -py;
           }
-          for (int iy = y0; iy <= y1; ++iy)
-            for (int ix = x0; ix <= x1; ++ix) mark(s_parent, ix, iy, level, next);
+          // A stored entry also stands for its mirror image. Pushing the image gives the mirror
+          // of these parents, the same stored cells -- except for a parent state that is its
+          // own mirror (S, S), which must be marked at both images.
+          const bool both = symmetric && config.pruned && reps[s_parent] == std::pair<int, int>{kS, kS};
+          for (const double yy : {sy, -sy}) {
+            const int y0 = std::max(0, cell_of(yy - pad)), y1 = std::min(n_ - 1, cell_of(yy + pad));
+            for (int iy = y0; iy <= y1; ++iy)
+              for (int ix = x0; ix <= x1; ++ix) mark(s_parent, ix, iy, level, next);
+            if (!both) break;
+          }
         }
       }
     }

@@ -24,6 +24,7 @@
 // (each step moves the vehicle at most dS). Built once per configuration (step, turn radius,
 // footprint, sensing rule, tree shape, raster) and cached in memory for the process.
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -50,19 +51,22 @@ class SensingTable {
   static std::shared_ptr<const SensingTable> For(const TreeModel& model, double cell,
                                                  double extent = 7000.0);
 
-  /// Index of the look-back state (last, before) in the table; kNone counts as straight.
+  /// Code of the look-back state (last, before) for Steps(); kNone counts as straight. With a
+  /// footprint symmetric about the body x axis the table stores only the states whose last turn
+  /// is left or none (SS, LS, SL, LL); a right-turn state is its mirror image (y -> -y).
   int StateIndex(Move last, Move before) const {
     if (!config_.pruned) return 0;
     auto k = [](Move m) { return m == Move::kNone ? 2 : static_cast<int>(m); };
-    return k(last) * 3 + k(before);
+    return state_code_[k(last) * 3 + k(before)];
   }
 
   /// Lower bound on the steps to sense the body-frame point (bx, by) from state `state`.
   int Steps(int state, double bx, double by) const {
+    if (state & 1) by = -by;
     const double fx = (bx + config_.extent) * inv_cell_, fy = (by + config_.extent) * inv_cell_;
     const double r = std::sqrt(bx * bx + by * by);
     if (fx < 0 || fy < 0 || fx >= n_ || fy >= n_) return EuclidSteps(r);
-    const int level = levels_[static_cast<size_t>(state) * n_ * n_ +
+    const int level = levels_[static_cast<size_t>(state >> 1) * n_ * n_ +
                               static_cast<size_t>(fy) * n_ + static_cast<size_t>(fx)];
     const double exit = 2.0 * config_.extent - r - reach_;
     const int exit_steps = exit <= 0 ? 0 : static_cast<int>(std::ceil(exit / ds_ - 1e-9));
@@ -85,6 +89,7 @@ class SensingTable {
   int n_ = 0;
   double inv_cell_ = 0, ds_ = 0, reach_ = 0;
   std::vector<uint8_t> levels_;  ///< 255 = not reached within the raster
+  int state_code_[9] = {};       ///< (last * 3 + before) -> stored state * 2 + mirrored
   int max_level_ = 0;
   double build_s_ = 0;
 };

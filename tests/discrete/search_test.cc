@@ -188,13 +188,14 @@ TEST(DiscreteSearch, ConvergedLrtaWithAdmissibleHeuristicEqualsOptimal) {
   const auto optimal = registry.Create("optimal", {{"table_cell", "20"}});
   const auto lrta_near = registry.Create("lrta", {{"heuristic", "near"}});
   const auto lrta_table = registry.Create("lrta", {{"heuristic", "table"}, {"table_cell", "20"}});
+  const auto lrta_clean = registry.Create("lrta", {{"heuristic", "far"}, {"clean_tree", "true"}});
   const auto lrta_listing = registry.Create("lrta", {{"heuristic", "listing"}, {"cull", "listing"}});
   int listing_longer = 0, listing_extra = 0, n = 0;
   for (const Scenario& s : testing::ThesisScenarios(3, 30, 21)) {
     PlanOptions o;
     o.step_rad = step;
     const int best = Steps(optimal->Plan(s, o), step);
-    for (const auto* p : {&lrta_near, &lrta_table}) {
+    for (const auto* p : {&lrta_near, &lrta_table, &lrta_clean}) {
       const PlanResult r = (*p)->Plan(s, o);
       ASSERT_EQ(r.status, PlanStatus::kOk) << s.id;
       ASSERT_TRUE(r.details["converged"].get<bool>()) << s.id;
@@ -267,6 +268,28 @@ TEST(DiscreteSearch, SameSeedSameOutput) {
       EXPECT_EQ(a.stats.nodes_expanded, b.stats.nodes_expanded) << name;
     }
   }
+}
+
+TEST(DiscreteSearch, PotentialMultiHandlesTheDegenerateFieldsAndTheStepCap) {
+  const PlannerRegistry registry = Registry();
+  const auto multi = registry.Create("potential-multi");
+  // §3.3.2: on the perpendicular bisector of two targets, and with every target straight
+  // behind, F = 0; the field falls back to the nearest target's pull for those steps.
+  for (const auto& targets : {std::vector<Eigen::Vector2d>{{0, 3000}, {0, -3000}},
+                              std::vector<Eigen::Vector2d>{{-3000, 0}, {-5000, 0}}}) {
+    Scenario s;
+    s.targets = targets;
+    const PlanResult r = multi->Plan(s);
+    EXPECT_EQ(r.status, PlanStatus::kOk) << r.message;
+    EXPECT_TRUE(r.senses_all);
+    EXPECT_GE(r.details["degenerate_steps"].get<int>(), 1);
+    EXPECT_EQ(testing::IndependentCheck(s, r), "");
+  }
+  Scenario far;
+  far.targets = {{30000, 0}};
+  const PlanResult capped = registry.Create("potential-multi", {{"max_steps", "3"}})->Plan(far);
+  EXPECT_EQ(capped.status, PlanStatus::kStepLimit);
+  EXPECT_FALSE(capped.senses_all);
 }
 
 TEST(DiscreteSearch, InitialHeuristicsOfTheProseAndTheListing) {

@@ -24,8 +24,8 @@ struct BranchOptions {
   std::string sensing = "nodes";    ///< nodes | along
   std::string tree = "auto";        ///< auto | pruned | full
   std::string field = "single";     ///< single | multi: the potential path branched from
-  double branch_probability = 0.1;  ///< chance of branching at each node of a path
-  int points = 3;                   ///< random points per branching
+  double branch_probability = 0.3;  ///< chance of branching at each node of a path
+  int points = 4;                   ///< random points per branching
   std::string region = "targets";   ///< targets | local
   double region_margin = 1000.0;    ///< "targets": growth of the bounding box, scenario units
   double local_radius = 5100.0;     ///< "local": disc radius, scenario units (3 R_t)

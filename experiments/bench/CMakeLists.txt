@@ -1,7 +1,21 @@
 # Google Benchmark executables; `make bench` runs them through experiments/bench/run-all.
 find_package(benchmark REQUIRED)
 
-# Discrete-step planners beside the thesis listing (build it first, see README.md).
+# Discrete-step planners beside the thesis listing, which is built out of tree with its own
+# Makefile into build/listing (its code is never part of the project).
+set(SENSEPATH_LISTING_DIR "${CMAKE_SOURCE_DIR}/../shared/reference/thesis-listing" CACHE PATH
+    "The restored thesis listing (peer of discrete_benchmark)")
 add_executable(discrete_benchmark discrete_benchmark.cc)
 target_link_libraries(discrete_benchmark PRIVATE sensepath::discrete sensepath::experiments)
 set_target_properties(discrete_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+target_compile_definitions(discrete_benchmark PRIVATE
+  SENSEPATH_LISTING_BATCH="${CMAKE_BINARY_DIR}/listing/batch")
+if(EXISTS "${SENSEPATH_LISTING_DIR}/Makefile")
+  file(GLOB listing_sources "${SENSEPATH_LISTING_DIR}/src/*")
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/listing/batch
+    COMMAND make -s -f ${SENSEPATH_LISTING_DIR}/Makefile OUT=${CMAKE_BINARY_DIR}/listing
+            ${CMAKE_BINARY_DIR}/listing/batch
+    DEPENDS ${listing_sources} COMMENT "Building the thesis listing (peer) out of tree")
+  add_custom_target(thesis_listing DEPENDS ${CMAKE_BINARY_DIR}/listing/batch)
+  add_dependencies(discrete_benchmark thesis_listing)
+endif()

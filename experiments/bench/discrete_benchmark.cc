@@ -5,10 +5,15 @@
 // time, nodes and peak node memory, and the ratios ours/listing.
 //
 //   discrete_benchmark [--count N] [--seed S] [--listing PATH] [--sets 3:300,3:400,8:400]
-//                      [--planners a,b,...] [--lrta-wall S] [--no-listing-lrta] [--csv FILE]
+//                      [--planners a,b,...] [--lrta-wall S] [--lrta-sets 3:300,3:400]
+//                      [--no-listing-lrta] [--csv FILE]
 //
 // A set "T:F" is T targets at a step of F ft (dpsi = F / 1700 rad). The listing runs NILRTA*
-// (RUN_LIMIT 10,000) and LRTA* (DELTA_H_O) with a --lrta-wall cap per scenario (default 20 s).
+// (RUN_LIMIT 10,000) and LRTA* (DELTA_H_O) with a --lrta-wall cap per scenario (default 20 s);
+// LRTA* (ours and the listing's) runs only on the sets of --lrta-sets (it need not converge on
+// 8 targets). `lrta`/`nilrta` run with the listing's heuristic and cull unless options are given
+// as name[key=value;...]. Planners are warmed up on the first scenario before timing, so the
+// optimal planner's one-off table build (reported) is not in its per-scenario times.
 
 #include <algorithm>
 #include <cmath>
@@ -111,12 +116,17 @@ std::vector<Run> RunListing(const std::string& batch, const std::string& scen_fi
 int main(int argc, char** argv) {
   int count = 200;
   uint64_t seed = 2003;
+#ifdef SENSEPATH_LISTING_BATCH
+  std::string listing = SENSEPATH_LISTING_BATCH;
+#else
   std::string listing = "build/listing/batch";
+#endif
   std::string sets = "3:300,3:400,8:400";
   std::string planners =
       "potential-single,potential-multi,branch-single,branch-multi,nilrta,lrta,optimal";
   double lrta_wall = 20.0;
   bool listing_lrta = true;
+  std::string lrta_sets = "3:300,3:400";
   std::string csv;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -134,6 +144,7 @@ int main(int argc, char** argv) {
     else if (a == "--planners") planners = next();
     else if (a == "--lrta-wall") lrta_wall = std::atof(next().c_str());
     else if (a == "--no-listing-lrta") listing_lrta = false;
+    else if (a == "--lrta-sets") lrta_sets = next();
     else if (a == "--csv") csv = next();
     else {
       std::cerr << "discrete_benchmark: unknown argument " << a << "\n";
@@ -167,7 +178,10 @@ int main(int argc, char** argv) {
     po.step_rad = step_ft / 1700.0;
     po.seed = 1;
 
+    const auto lrta_here = Split(lrta_sets, ',');
+    const bool run_lrta = std::find(lrta_here.begin(), lrta_here.end(), set) != lrta_here.end();
     std::vector<Column> cols;
+    std::vector<std::string> notes;
     for (const std::string& spec : Split(planners, ',')) {
       // "name" or "name[key=value;key=value]" with a label.
       std::string name = spec;
@@ -182,7 +196,17 @@ int main(int argc, char** argv) {
       } else if (name == "lrta" || name == "nilrta") {
         kv = {{"heuristic", "listing"}, {"cull", "listing"}};  // the listing's algorithm
       }
+      if (name == "lrta" && !run_lrta) continue;
       const auto planner = registry.Create(name, kv);
+      {  // warm-up (caches), untimed
+        PlanOptions o = po;
+        o.time_limit_s = 1.0;
+        const PlanResult w = planner->Plan(scenarios.front(), o);
+        if (w.details.contains("table_build_s"))
+          notes.push_back(spec + ": one-off table build " +
+                          std::to_string(w.details["table_build_s"].get<double>()) + " s, " +
+                          std::to_string(w.details["table_bytes"].get<double>() / 1e6) + " MB");
+      }
       Column col{spec, {}};
       for (const Scenario& s : scenarios) {
         PlanOptions o = po;
@@ -207,7 +231,7 @@ int main(int argc, char** argv) {
     if (have_listing) {
       std::ofstream(scen_file) << sensepath::ScenariosToTargetsTxt(scenarios);
       cols.push_back({"listing NILRTA*", RunListing(listing, scen_file, step_ft, "RUN_LIMIT", 60)});
-      if (listing_lrta)
+      if (listing_lrta && run_lrta)
         cols.push_back({"listing LRTA*", RunListing(listing, scen_file, step_ft, "DELTA_H_O", lrta_wall)});
       std::remove(scen_file.c_str());
     }
@@ -240,6 +264,7 @@ int main(int argc, char** argv) {
                   << c.runs[k].iterations << ',' << c.runs[k].nodes << ','
                   << c.runs[k].peak_bytes << ',' << c.runs[k].capped << '\n';
     }
+    for (const std::string& n : notes) std::printf("  note: %s\n", n.c_str());
     // Ratios ours / listing on the same scenarios.
     auto find = [&](const std::string& label) -> const Column* {
       for (const Column& c : cols)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include "huge_pages.h"
 #include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_single.h"
 #include "sensepath/discrete/sensing_table.h"
@@ -57,7 +58,8 @@ struct HotNode {
   uint8_t child_done = 0;  ///< bit k: child k senses every target
 };
 struct ColdNode {
-  NodeState state;
+  TargetMask sensed = 0;  ///< the rest of a node's state (pose, look-back) is recomputed on the
+                          ///< way down from the root, which is cheaper than a cache miss
 };
 
 class NodeArena {
@@ -77,8 +79,10 @@ class NodeArena {
       b = static_cast<int32_t>(parent_.size());
       parent_.push_back(kNoNode);
       count_.push_back(0);
-      hot_.resize(hot_.size() + kBlock);
-      cold_.resize(cold_.size() + kBlock);
+      for (int k = 0; k < kBlock; ++k) {
+        hot_[hot_.Grow()] = HotNode{};
+        cold_.Grow();
+      }
     }
     parent_[b] = parent;
     count_[b] = static_cast<uint8_t>(count);
@@ -106,19 +110,17 @@ class NodeArena {
   /// Empties the arena but keeps its memory, unless that exceeds `keep_bytes`.
   void Clear(size_t keep_bytes) {
     if (hot_.capacity() * (sizeof(HotNode) + sizeof(ColdNode)) > keep_bytes) {
-      *this = NodeArena();
-      return;
+      hot_.Release();
+      cold_.Release();
     }
-    hot_.clear();
-    cold_.clear();
+    hot_.Clear();
+    cold_.Clear();
     parent_.clear();
     count_.clear();
     free_.clear();
     live_ = peak_ = created_ = 0;
   }
   void Reserve(size_t nodes) {
-    hot_.reserve(nodes);
-    cold_.reserve(nodes);
     parent_.reserve(nodes / kBlock);
     count_.reserve(nodes / kBlock);
   }
@@ -131,10 +133,10 @@ class NodeArena {
       sizeof(HotNode) + sizeof(ColdNode) + (sizeof(int32_t) * 2 + 1) / 2;
 
  private:
-  std::vector<HotNode> hot_;
-  std::vector<ColdNode> cold_;
-  std::vector<int32_t> parent_;  ///< per block
-  std::vector<uint8_t> count_;   ///< per block
+  ChunkedArray<HotNode> hot_;
+  ChunkedArray<ColdNode> cold_;
+  std::vector<int32_t, HugePageAllocator<int32_t>> parent_;  ///< per block
+  std::vector<uint8_t, HugePageAllocator<uint8_t>> count_;   ///< per block
   std::vector<int32_t> free_;
   std::vector<int32_t> stack_;
   int64_t live_ = 0, peak_ = 0, created_ = 0;
@@ -185,29 +187,39 @@ class LrtaSearch {
 
   int32_t NewRoot() {
     const int32_t i = arena_.NewBlock(kNoNode, 1);
-    arena_.cold(i).state = model_.Root();
-    root_h_ = InitialH(arena_.cold(i).state);
+    const NodeState root = model_.Root();
+    arena_.cold(i).sensed = root.sensed;
+    root_h_ = InitialH(root);
     return i;
+  }
+
+  /// The allowed moves of a node in the order its children are made (L, R, S).
+  int AllowedMoves(const NodeState& s, Move* out) const {
+    int count = 0;
+    for (Move m : {Move::kLeft, Move::kRight, Move::kStraight})
+      if (model_.Allowed(s, m)) out[count++] = m;
+    return count;
   }
 
   // The h of node i, held in its parent's slot (or root_h_ for the root).
   uint32_t& H(int32_t parent, int slot) { return parent == kNoNode ? root_h_ : arena_.hot(parent).child_h[slot]; }
 
-  void Expand(int32_t i) {
-    const NodeState s = arena_.cold(i).state;
+  // Creates the children of node i, whose frame and look-back are in `at` (sensed set from
+  // its cold record).
+  void Expand(int32_t i, const NodeState& at) {
+    NodeState s = at;
+    s.sensed = arena_.cold(i).sensed;
     Move moves[3];
-    int count = 0;
-    for (Move m : {Move::kLeft, Move::kRight, Move::kStraight})
-      if (model_.Allowed(s, m)) moves[count++] = m;
+    const int count = AllowedMoves(s, moves);
     const int32_t first = arena_.NewBlock(i, count);
     HotNode& n = arena_.hot(i);
     n.first_child = first;
     n.child_count = static_cast<uint8_t>(count);
     for (int k = 0; k < count; ++k) {
-      ColdNode& cold = arena_.cold(first + k);
-      cold.state = model_.Step(s, moves[k]);
-      n.child_h[k] = InitialH(cold.state);
-      if (cold.state.sensed == model_.all()) n.child_done |= static_cast<uint8_t>(1u << k);
+      const NodeState c = model_.Step(s, moves[k]);
+      arena_.cold(first + k).sensed = c.sensed;
+      n.child_h[k] = InitialH(c);
+      if (c.sensed == model_.all()) n.child_done |= static_cast<uint8_t>(1u << k);
     }
   }
 
@@ -234,8 +246,8 @@ class LrtaSearch {
   // One LRTA* move from node i (the `slot`-th child of `parent`) at depth `count` (Algorithm 3
   // lines 5-12 and the culling of §3.5.3). Returns the child moved to (and its slot), or
   // kNoNode; `delta_h` as the listing counts it (1 on every early return).
-  int32_t Move1(int32_t parent, int slot, int32_t i, int count, int best, int* child_slot,
-                uint32_t* delta_h) {
+  int32_t Move1(int32_t parent, int slot, int32_t i, const NodeState& at, int count, int best,
+                int* child_slot, uint32_t* delta_h) {
     *delta_h = 1;
     if (H(parent, slot) == kInf) return kNoNode;
     if (count >= best) {
@@ -244,7 +256,7 @@ class LrtaSearch {
       return kNoNode;
     }
     if (arena_.hot(i).child_count == 0) {
-      Expand(i);  // may move the arrays: take references after it
+      Expand(i, at);  // may add chunks: take references after it
       if (parent != kNoNode) arena_.hot(parent).grand[slot] = arena_.hot(i).first_child;
     }
     uint32_t& my_h = H(parent, slot);
@@ -279,7 +291,7 @@ class LrtaSearch {
   void Clean(int32_t parent, int slot, int32_t i, int count, int best) {
     if (count > best) {
       arena_.DeleteChildren(i);
-      if (arena_.cold(i).state.sensed != model_.all()) H(parent, slot) = kInf;
+      if (arena_.cold(i).sensed != model_.all()) H(parent, slot) = kInf;
       return;
     }
     if (arena_.hot(i).child_count == 0) return;
@@ -295,14 +307,7 @@ class LrtaSearch {
     }
   }
 
-  bool Sensed(int32_t i) { return arena_.cold(i).state.sensed == model_.all(); }
-
-  std::vector<Move> PathTo(int32_t i) {
-    std::vector<Move> moves;
-    for (; arena_.parent(i) != kNoNode; i = arena_.parent(i)) moves.push_back(arena_.cold(i).state.last);
-    std::reverse(moves.begin(), moves.end());
-    return moves;
-  }
+  bool Sensed(int32_t i) { return arena_.cold(i).sensed == model_.all(); }
 
   NodeArena& arena() { return arena_; }
   uint32_t root_h() const { return root_h_; }
@@ -318,7 +323,7 @@ class LrtaSearch {
   // One arena per thread, reused from plan to plan so that a batch does not pay the page
   // faults of fresh memory for every scenario (the listing's malloc reuses memory the same way);
   // emptied at the start of each plan and released when it grew beyond kKeepBytes.
-  static constexpr size_t kKeepBytes = size_t{256} << 20;
+  static constexpr size_t kKeepBytes = size_t{1} << 30;
   NodeArena& arena_ = ThreadArena();
   static NodeArena& ThreadArena() {
     static thread_local NodeArena arena;
@@ -352,6 +357,9 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
   budget.MarkBest();
 
   const int32_t root = search.NewRoot();
+  const NodeState root_state = model.Root();
+  std::vector<Move> trial_moves;
+  trial_moves.reserve(static_cast<size_t>(best) + 1);
   const bool nilrta = options_.stop == "run_limit";
   int64_t trials = 0, since_best = 0;
   uint64_t total_dh = 1;
@@ -380,11 +388,22 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
     int32_t cur = root, parent = kNoNode;
     int slot = 0;
     bool all_sensed = search.Sensed(root);
+    NodeState at = root_state;  // frame and look-back of `cur` (its sensed set is not kept here)
+    trial_moves.clear();
     total_dh = 0;
     while (!all_sensed && cur != kNoNode && count < best) {
       uint32_t dh = 0;
       int child_slot = 0;
-      const int32_t next = search.Move1(parent, slot, cur, count, best, &child_slot, &dh);
+      const int32_t next = search.Move1(parent, slot, cur, at, count, best, &child_slot, &dh);
+      if (next != kNoNode) {
+        Move moves[3];
+        search.AllowedMoves(at, moves);
+        const Move m = moves[child_slot];
+        at.frame = model.geometry().Child(at.frame, m);
+        at.before = at.last;
+        at.last = m;
+        trial_moves.push_back(m);
+      }
       parent = cur;
       slot = child_slot;
       cur = next;
@@ -395,7 +414,7 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
     if (all_sensed && (count < best || !have_best)) {
       best = count;
       have_best = true;
-      best_moves = search.PathTo(cur);
+      best_moves = trial_moves;
       since_best = 0;
       budget.MarkBest();
       if (options_.clean_tree) search.Clean(kNoNode, 0, root, 0, best);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include "huge_pages.h"
 #include "sensepath/discrete/potential_single.h"
 #include "sensepath/discrete/sensing_table.h"
 
@@ -121,7 +122,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   int upper = seed_ok ? static_cast<int>(seed_moves.size()) : options_.max_depth + 1;
   budget.MarkBest();
 
-  std::vector<ONode> arena;
+  std::vector<ONode, HugePageAllocator<ONode>> arena;
   arena.reserve(1 << 14);
   std::vector<std::vector<int32_t>> buckets(static_cast<size_t>(upper) + 1);
   arena.push_back({model.Root(), -1});

@@ -4,7 +4,7 @@
 // planner runs once per scenario and the table gives mean/median/max of length (R_t), wall
 // time, nodes and peak node memory, and the ratios ours/listing.
 //
-//   discrete_benchmark [--count N] [--seed S] [--listing PATH] [--sets 3:300,3:400,8:400]
+//   discrete_benchmark [--count N] [--first K] [--seed S] [--listing PATH] [--sets 3:300,3:400,8:400]
 //                      [--planners a,b,...] [--lrta-wall S] [--lrta-sets 3:300,3:400]
 //                      [--no-listing-lrta] [--csv FILE]
 //
@@ -114,7 +114,7 @@ std::vector<Run> RunListing(const std::string& batch, const std::string& scen_fi
 }  // namespace
 
 int main(int argc, char** argv) {
-  int count = 200;
+  int count = 200, first = 0;
   uint64_t seed = 2003;
 #ifdef SENSEPATH_LISTING_BATCH
   std::string listing = SENSEPATH_LISTING_BATCH;
@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--count") count = std::atoi(next().c_str());
+    else if (a == "--first") first = std::atoi(next().c_str());
     else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--listing") listing = next();
     else if (a == "--sets") sets = next();
@@ -171,9 +172,10 @@ int main(int argc, char** argv) {
     const int step_ft = std::atoi(parts.at(1).c_str());
     sensepath::experiments::GenerateOptions g;
     g.targets = targets;
-    g.count = count;
     g.seed = seed + 1000 * targets + step_ft;
-    const std::vector<Scenario> scenarios = sensepath::experiments::GenerateScenarios(g);
+    std::vector<Scenario> scenarios;
+    for (int k = first; k < first + count; ++k)
+      scenarios.push_back(sensepath::experiments::GenerateScenario(g, k));
     PlanOptions po;
     po.step_rad = step_ft / 1700.0;
     po.seed = 1;

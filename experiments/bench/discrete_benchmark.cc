@@ -294,10 +294,23 @@ int main(int argc, char** argv) {
         shorter += ours->runs[k].steps < theirs->runs[k].steps;
         longer += ours->runs[k].steps > theirs->runs[k].steps;
       }
-      std::printf("  %-22s / %-16s: mean wall x%.4g (speed-up %.1f), per trial x%.3g, mean length x%.4f; "
+      // Per trial: pooled (total wall / total trials) and the median over scenarios of the
+      // per-scenario ratio (robust to the few huge trees); only for the trial-based searches.
+      std::vector<double> per;
+      for (size_t k = 0; k < ours->runs.size(); ++k) {
+        const Run &a = ours->runs[k], &b = theirs->runs[k];
+        if (a.iterations > 0 && b.iterations > 0 && b.wall_s > 0)
+          per.push_back((a.wall_s / a.iterations) / (b.wall_s / b.iterations));
+      }
+      const bool trials = ours->label.rfind("optimal", 0) != 0;
+      char per_text[160] = "";
+      if (trials)
+        std::snprintf(per_text, sizeof per_text, ", per trial x%.3g pooled, x%.3g median",
+                      per_trial(*theirs) > 0 ? per_trial(*ours) / per_trial(*theirs) : 0.0,
+                      Median(per));
+      std::printf("  %-22s / %-16s: mean wall x%.4g (speed-up %.1f)%s, mean length x%.4f; "
                   "shorter on %d, longer on %d of %zu\n",
-                  ours->label.c_str(), theirs->label.c_str(), wo / wt, wt / wo,
-                  per_trial(*theirs) > 0 ? per_trial(*ours) / per_trial(*theirs) : 0.0, lo / lt,
+                  ours->label.c_str(), theirs->label.c_str(), wo / wt, wt / wo, per_text, lo / lt,
                   shorter, longer, ours->runs.size());
     };
     for (const Column& c : cols) {

@@ -203,6 +203,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"sensing", options_.sensing},
                     {"bytes_per_node", kBytesPerNode},
                     {"table_build_s", table->build_seconds()},
+                    {"table_from_disk", table->loaded_from_disk()},
                     {"table_bytes", table->bytes()}};
   return result;
 }

@@ -2,9 +2,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <unistd.h>
 
 #include "sensepath/core/sense.h"
 
@@ -12,16 +18,88 @@ namespace sensepath::discrete {
 namespace {
 
 constexpr uint8_t kUnreached = 255;
+constexpr char kMagic[8] = {'S', 'P', 'V', 'T', 'A', 'B', '0', '1'};
+
+// Where tables are kept between processes: $SENSEPATH_CACHE_DIR, else $XDG_CACHE_HOME/sensepath,
+// else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off keeps them in memory only.
+std::filesystem::path CacheDir() {
+  if (const char* d = std::getenv("SENSEPATH_CACHE_DIR")) {
+    if (std::string(d) == "off" || *d == 0) return {};
+    return d;
+  }
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "sensepath";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "sensepath";
+  return {};
+}
 
 }  // namespace
 
-SensingTable::SensingTable(const Config& config, const Footprint& sensor) : config_(config) {
+bool SensingTable::Load(const std::string& path, const std::string& key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char magic[8];
+  uint64_t key_size = 0, n = 0, bytes = 0;
+  in.read(magic, 8);
+  in.read(reinterpret_cast<char*>(&key_size), sizeof key_size);
+  if (!in || std::string(magic, 8) != std::string(kMagic, 8) || key_size != key.size()) return false;
+  std::string stored(key_size, '\0');
+  in.read(stored.data(), static_cast<std::streamsize>(key_size));
+  if (stored != key) return false;
+  int32_t max_level = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  in.read(reinterpret_cast<char*>(&max_level), sizeof max_level);
+  in.read(reinterpret_cast<char*>(state_code_), sizeof state_code_);
+  in.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
+  if (!in || bytes > (uint64_t{1} << 34)) return false;
+  std::vector<uint8_t> levels(bytes);
+  in.read(reinterpret_cast<char*>(levels.data()), static_cast<std::streamsize>(bytes));
+  if (!in) return false;
+  n_ = static_cast<int>(n);
+  max_level_ = max_level;
+  levels_ = std::move(levels);
+  return true;
+}
+
+void SensingTable::Save(const std::string& path, const std::string& key) const {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) return;
+    const uint64_t key_size = key.size(), n = static_cast<uint64_t>(n_), bytes = levels_.size();
+    const int32_t max_level = max_level_;
+    out.write(kMagic, 8);
+    out.write(reinterpret_cast<const char*>(&key_size), sizeof key_size);
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    out.write(reinterpret_cast<const char*>(&max_level), sizeof max_level);
+    out.write(reinterpret_cast<const char*>(state_code_), sizeof state_code_);
+    out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    out.write(reinterpret_cast<const char*>(levels_.data()), static_cast<std::streamsize>(bytes));
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);  // atomic: concurrent writers leave one whole file
+  if (ec) std::remove(tmp.c_str());
+}
+
+SensingTable::SensingTable(const Config& config, const Footprint& sensor, const std::string& file,
+                           const std::string& key)
+    : config_(config) {
   const auto t0 = std::chrono::steady_clock::now();
   const double c = config.cell, e = config.extent;
   n_ = static_cast<int>(std::ceil(2.0 * e / c));
   inv_cell_ = 1.0 / c;
   ds_ = config.step_rad * config.turn_radius;
   reach_ = sensor.reach();
+  if (!file.empty() && Load(file, key)) {
+    loaded_ = true;
+    build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return;
+  }
   const TreeGeometry g(config.turn_radius, config.step_rad,
                        config.pruned ? TreeShape::kPruned : TreeShape::kFull);
   const Move mv[3] = {Move::kLeft, Move::kRight, Move::kStraight};
@@ -161,6 +239,7 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor) : conf
     current.swap(next);
   }
   build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!file.empty()) Save(file, key);
 }
 
 std::shared_ptr<const SensingTable> SensingTable::For(const TreeModel& model, double cell,
@@ -173,14 +252,24 @@ std::shared_ptr<const SensingTable> SensingTable::For(const TreeModel& model, do
   config.cell = cell;
   config.extent = extent;
   std::ostringstream key;
-  key << std::hexfloat << config.turn_radius << ' ' << config.step_rad << ' ' << config.pruned
+  key << "v1 " << std::hexfloat << config.turn_radius << ' ' << config.step_rad << ' ' << config.pruned
       << ' ' << static_cast<int>(config.rule) << ' ' << cell << ' ' << extent;
   for (const auto& v : model.scenario().sensor.vertices()) key << ' ' << v.x() << ',' << v.y();
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const SensingTable>> cache;
   std::lock_guard<std::mutex> lock(mutex);
   auto& slot = cache[key.str()];
-  if (!slot) slot = std::make_shared<const SensingTable>(config, model.scenario().sensor);
+  if (!slot) {
+    std::string file;
+    const std::filesystem::path dir = CacheDir();
+    std::error_code ec;
+    if (!dir.empty() && (std::filesystem::create_directories(dir, ec), std::filesystem::is_directory(dir, ec))) {
+      char name[64];
+      std::snprintf(name, sizeof name, "sensing_table_%016zx.bin", std::hash<std::string>{}(key.str()));
+      file = (dir / name).string();
+    }
+    slot = std::make_shared<const SensingTable>(config, model.scenario().sensor, file, key.str());
+  }
   return slot;
 }
 

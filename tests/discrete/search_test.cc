@@ -138,10 +138,12 @@ TEST(DiscreteSearch, OptimalEqualsExhaustiveEnumeration) {
 TEST(DiscreteSearch, TabulatedHeuristicNeverExceedsExhaustiveOneTargetSteps) {
   // Single targets in the body frame of a vehicle at the origin, every look-back state.
   for (double step : {0.5, 0.3}) {
-    Scenario s;
-    s.targets = {{0, 0}};
-    const TreeModel base(s, step, TreeShape::kPruned, SensingRule::kNodes);
-    const auto table = SensingTable::For(base, 20.0, 7000.0);
+    // Built here, never read from the disk cache, so the test checks this build's code.
+    SensingTable::Config config;
+    config.step_rad = step;
+    config.pruned = true;
+    config.cell = 20.0;
+    const auto table = std::make_unique<SensingTable>(config, Footprint::Thesis());
     std::mt19937_64 rng(9);
     std::uniform_real_distribution<double> u(-2500, 2500);
     int exact = 0, total = 0;

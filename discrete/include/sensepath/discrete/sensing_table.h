@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sensepath/discrete/tree.h"
@@ -44,10 +45,14 @@ class SensingTable {
     double extent = 7000.0;   ///< raster covers [-extent, extent]^2 of the body frame
   };
 
-  /// Builds the table (expensive: about 0.1-2 s depending on the raster).
-  SensingTable(const Config& config, const Footprint& sensor);
+  /// Builds the table (about 1 s for the default raster), or reads it from `file` when that
+  /// holds a table saved under the same `key`; a built table is saved there (if `file` is set).
+  SensingTable(const Config& config, const Footprint& sensor, const std::string& file = "",
+               const std::string& key = "");
 
-  /// The cached table for `model`'s configuration (built on first use; thread-safe).
+  /// The cached table for `model`'s configuration (built on first use; thread-safe). Tables
+  /// are also kept on disk between processes in $SENSEPATH_CACHE_DIR (else
+  /// $XDG_CACHE_HOME/sensepath, else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off: memory only).
   static std::shared_ptr<const SensingTable> For(const TreeModel& model, double cell,
                                                  double extent = 7000.0);
 
@@ -81,6 +86,7 @@ class SensingTable {
 
   const Config& config() const { return config_; }
   double build_seconds() const { return build_s_; }
+  bool loaded_from_disk() const { return loaded_; }
   size_t bytes() const { return levels_.size(); }
   int max_level() const { return max_level_; }
 
@@ -92,6 +98,10 @@ class SensingTable {
   int state_code_[9] = {};       ///< (last * 3 + before) -> stored state * 2 + mirrored
   int max_level_ = 0;
   double build_s_ = 0;
+  bool loaded_ = false;
+
+  bool Load(const std::string& path, const std::string& key);
+  void Save(const std::string& path, const std::string& key) const;
 };
 
 }  // namespace sensepath::discrete

@@ -1,8 +1,10 @@
 #pragma once
 // LRTA* tree search (thesis §3.5, Algorithm 3) and NILRTA* (§3.5.4).
 //
-// The search keeps the explored part of the path tree in an arena (NodeArena: a vector of
-// nodes with a free list, parent and child links as indices; no allocation per node). Each
+// The search keeps the explored part of the path tree in an arena (chunked, huge pages, a free
+// list of three-sibling blocks, links as indices; no allocation per node; 44 bytes a node: the
+// children's links and heuristics, a prefetch hint and the sensed set; pose and look-back are
+// recomputed on the way down from the root). Each
 // trial starts at the root and repeatedly moves to the child of least heuristic, updating the
 // node's heuristic to dS + min_j h_j (LRTA*'s learning rule). As the prose of §3.5.3 says:
 //  - the potential-single path (§3.3.1) runs first, so a feasible path exists at any moment;

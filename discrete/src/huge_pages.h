@@ -30,7 +30,8 @@ struct HugePageAllocator {
       const size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
       p = std::aligned_alloc(kHuge, rounded);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-      if (p) madvise(p, rounded, MADV_HUGEPAGE);
+      static const bool off = std::getenv("SENSEPATH_NO_HUGEPAGES") != nullptr;
+      if (p && !off) madvise(p, rounded, MADV_HUGEPAGE);
 #endif
     } else {
       p = std::malloc(bytes ? bytes : 1);

@@ -15,7 +15,8 @@ sensepath_add_test(discrete_test
   LIBS sensepath::discrete sensepath_test_support)
 
 sensepath_add_test(experiments_test
-  SOURCES experiments/registry_test.cc experiments/svg_test.cc
+  SOURCES experiments/registry_test.cc experiments/svg_test.cc experiments/stats_test.cc
+          experiments/runner_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
@@ -23,3 +24,10 @@ sensepath_add_test(cli_test
   SOURCES cli/cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
+
+# End-to-end tests of the experiment verbs and the quick figure pipeline.
+sensepath_add_test(experiments_cli_test
+  SOURCES experiments/experiment_cli_test.cc
+  LIBS sensepath::experiments sensepath_test_support)
+add_dependencies(experiments_cli_test sensepath)
+target_compile_definitions(experiments_cli_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -21,6 +21,10 @@ Command AddPlanCommand(CLI::App& parent);
 Command AddVerifyCommand(CLI::App& parent);
 Command AddPlannersCommand(CLI::App& parent);
 Command AddDemoCommand(CLI::App& parent);
+Command AddGenerateCommand(CLI::App& parent);
+Command AddExperimentCommand(CLI::App& parent);
+Command AddMergeCommand(CLI::App& parent);
+Command AddReportCommand(CLI::App& parent);
 
 /// --step-rad / --step / --seed / --time-limit / --node-limit, shared by the verbs that plan.
 struct PlanFlags {

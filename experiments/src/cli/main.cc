@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
       sensepath::cli::AddPlanCommand(app),
       sensepath::cli::AddPlannersCommand(app),
       sensepath::cli::AddVerifyCommand(app),
+      sensepath::cli::AddGenerateCommand(app),
+      sensepath::cli::AddExperimentCommand(app),
+      sensepath::cli::AddMergeCommand(app),
+      sensepath::cli::AddReportCommand(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string verb = argv[1];

@@ -1,0 +1,61 @@
+#pragma once
+// The experiment runner (`sensepath experiment`): expands a config into a deterministic run
+// list (scenario x planner x step x seed, in config order), optionally keeps one shard of it,
+// skips runs already in the database, and runs the rest on a thread pool, one planner object
+// per run, storing each result in its own transaction (results_db.h).
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "sensepath/core/registry.h"
+#include "sensepath/experiments/config.h"
+#include "sensepath/experiments/results_db.h"
+
+namespace sensepath::experiments {
+
+struct RunSpec {
+  int scenario = 0;  ///< index into ExperimentConfig::scenarios
+  int planner = 0;   ///< index into ExperimentConfig::planners
+  double step_rad = 0.0;
+  uint64_t seed = 1;
+  std::string scenario_hash;
+  std::string key;   ///< RunKey()
+};
+
+/// The run key: hash of scenario content, planner, canonical options, step, seed and limits;
+/// the same run listed by two configs has the same key.
+std::string RunKey(const std::string& scenario_hash, const std::string& planner,
+                   const std::string& canonical_options, double step_rad, uint64_t seed,
+                   double time_limit_s, int64_t node_limit, double memory_limit_mb);
+
+/// Every run of a config, in a deterministic order. Duplicate keys are dropped.
+std::vector<RunSpec> ExpandRuns(const ExperimentConfig& config);
+
+/// Shard `k` of `n` (1 <= k <= n): runs i with i % n == k - 1.
+std::vector<RunSpec> Shard(const std::vector<RunSpec>& runs, int k, int n);
+/// Parses "K/N"; throws InputError naming --shard.
+void ParseShard(const std::string& text, int* k, int* n);
+
+struct RunnerOptions {
+  int jobs = 1;
+  int shard_k = 1, shard_n = 1;
+  bool progress_bar = false;  ///< redraw a bar with ETA (stderr is a terminal)
+};
+
+struct RunnerSummary {
+  int64_t listed = 0;    ///< runs in this shard
+  int64_t skipped = 0;   ///< already in the database
+  int64_t ran = 0;
+  int64_t not_ok = 0;    ///< status other than ok (limits, failures)
+  int64_t unsensed = 0;  ///< result does not sense every target
+  double wall_s = 0.0;
+};
+
+/// Runs what is missing from `db`. Progress and notes go to `log`.
+RunnerSummary RunExperiment(const ExperimentConfig& config, const PlannerRegistry& registry,
+                            ResultsDb& db, const RunnerOptions& options, std::ostream& log);
+
+}  // namespace sensepath::experiments

@@ -1,0 +1,78 @@
+// `sensepath experiment CONFIG`: runs a sweep into an SQLite results database (runner.h).
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.h"
+#include "sensepath/core/error.h"
+#include "sensepath/experiments/builtin.h"
+#include "sensepath/experiments/runner.h"
+
+namespace sensepath::cli {
+
+Command AddExperimentCommand(CLI::App& parent) {
+  struct Args {
+    std::string config, db, shard;
+    int jobs = 0;
+    int max_scenarios = 0;
+    double time_limit = -1.0;
+    bool dry_run = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* app = parent.add_subcommand(
+      "experiment",
+      "Run the sweep a YAML/JSON config describes (see experiments/configs/README.md) into an "
+      "SQLite database; re-running skips finished runs");
+  app->add_option("config", a->config, "Experiment config (YAML or JSON)")->required();
+  app->add_option("--db", a->db, "Results database (default: <config name>.sqlite)");
+  app->add_option("--jobs", a->jobs, "Parallel runs (default: hardware threads)");
+  app->add_option("--shard", a->shard, "Run only slice K of N of the run list, K/N with 1<=K<=N");
+  app->add_option("--max-scenarios", a->max_scenarios,
+                  "Keep only the first N scenarios of the config (smoke tests)");
+  app->add_option("--time-limit", a->time_limit,
+                  "Override the config's per-run time limit, s (0 = none)");
+  app->add_flag("--dry-run", a->dry_run, "Validate the config and print the run count only");
+  return {app, [a]() -> int {
+            const auto registry = experiments::BuiltinRegistry();
+            experiments::ExperimentConfig config =
+                experiments::ReadExperimentConfig(a->config, registry);
+            if (a->max_scenarios < 0) throw InputError("--max-scenarios must be non-negative");
+            if (a->max_scenarios > 0 &&
+                static_cast<size_t>(a->max_scenarios) < config.scenarios.size())
+              config.scenarios.resize(a->max_scenarios);
+            if (a->time_limit != -1.0) {
+              if (!std::isfinite(a->time_limit) || a->time_limit < 0)
+                throw InputError("--time-limit must be non-negative");
+              config.time_limit_s = a->time_limit;
+            }
+            experiments::RunnerOptions o;
+            if (!a->shard.empty()) experiments::ParseShard(a->shard, &o.shard_k, &o.shard_n);
+            if (a->jobs < 0) throw InputError("--jobs must be positive");
+            o.jobs = a->jobs > 0 ? a->jobs
+                                 : std::max(1u, std::thread::hardware_concurrency());
+            o.progress_bar = isatty(STDERR_FILENO) != 0;
+            if (a->dry_run) {
+              const auto runs = experiments::Shard(experiments::ExpandRuns(config), o.shard_k, o.shard_n);
+              std::cout << config.name << ": " << config.scenarios.size() << " scenarios, "
+                        << config.planners.size() << " planners, " << config.steps_rad.size()
+                        << " steps, " << config.seeds.size() << " seeds: " << runs.size()
+                        << " runs\n";
+              return 0;
+            }
+            const std::string db_path = a->db.empty() ? config.name + ".sqlite" : a->db;
+            experiments::ResultsDb db(db_path);
+            const auto s = experiments::RunExperiment(config, registry, db, o, std::cerr);
+            std::cerr << "sensepath: experiment " << config.name << ": " << s.ran << " runs done, "
+                      << s.skipped << " already in " << db_path << ", " << s.not_ok
+                      << " not ok (limits), " << s.unsensed << " not sensing every target, "
+                      << s.listed << " listed";
+            if (o.shard_n > 1) std::cerr << " in shard " << o.shard_k << "/" << o.shard_n;
+            std::cerr << ", " << s.wall_s << " s\n";
+            return 0;
+          }};
+}
+
+}  // namespace sensepath::cli

@@ -1,0 +1,36 @@
+// `sensepath merge OUT IN...`: joins shard databases (INSERT OR IGNORE by run key).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "sensepath/core/error.h"
+#include "sensepath/experiments/results_db.h"
+
+namespace sensepath::cli {
+
+Command AddMergeCommand(CLI::App& parent) {
+  struct Args {
+    std::string out;
+    std::vector<std::string> in;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* app = parent.add_subcommand(
+      "merge", "Join results databases (e.g. the shards of a Slurm array) into one; runs already "
+               "in OUT are kept");
+  app->add_option("out", a->out, "Output database (created if missing)")->required();
+  app->add_option("in", a->in, "Input databases")->required();
+  return {app, [a]() -> int {
+            for (const auto& in : a->in)
+              if (!std::filesystem::is_regular_file(in))
+                throw InputError("merge: cannot read database '" + in + "'");
+            experiments::ResultsDb out(a->out);
+            int64_t added = 0;
+            for (const auto& in : a->in) added += out.MergeFrom(in);
+            std::cerr << "sensepath: merge: " << added << " runs added, " << out.Count()
+                      << " in " << a->out << "\n";
+            return 0;
+          }};
+}
+
+}  // namespace sensepath::cli

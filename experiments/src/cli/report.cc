@@ -1,0 +1,67 @@
+// `sensepath report`: the §4.1.2 statistics of a results database.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "sensepath/core/error.h"
+#include "sensepath/experiments/report.h"
+
+namespace sensepath::cli {
+
+Command AddReportCommand(CLI::App& parent) {
+  struct Args {
+    std::string db, format = "md", metric = "length_rt", paired;
+    bool fit = false;
+    double fit_min = 0.177, fit_max = 0.412;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* app = parent.add_subcommand(
+      "report",
+      "Statistics of a results database (thesis §4.1.2): mean, standard deviation and the 99.7 % "
+      "one-sided bound from the 5,000-bin z-score pdf, by planner x step x target count");
+  app->add_option("--db", a->db, "Results database")->required();
+  app->add_option("--format", a->format, "md, csv or latex")->capture_default_str();
+  app->add_option("--metric", a->metric,
+                  "length_rt, length, wall_s, time_to_best_s, nodes_expanded, peak_nodes, "
+                  "evaluations, iterations")
+      ->capture_default_str();
+  app->add_option("--paired", a->paired,
+                  "A,B: statistics of A - B on the same scenarios (mean + 3 sigma, §4.2.1)");
+  app->add_flag("--fit", a->fit,
+                "Fit f(x) = a x^2 + b to the mean over steps (§4.2.1, Fig. 4.7): b and the gap at "
+                "the smallest step, %");
+  app->add_option("--fit-min", a->fit_min, "Smallest step of the fit, rad")->capture_default_str();
+  app->add_option("--fit-max", a->fit_max, "Largest step of the fit, rad")->capture_default_str();
+  return {app, [a]() -> int {
+            if (a->format != "md" && a->format != "csv" && a->format != "latex")
+              throw InputError("--format: expected md, csv or latex, got '" + a->format + "'");
+            experiments::CheckMetric(a->metric);
+            if (!std::filesystem::is_regular_file(a->db))
+              throw InputError("--db: cannot read results database '" + a->db + "'");
+            experiments::ResultsDb db(a->db);
+            const auto rows = db.Rows();
+            experiments::Table table;
+            if (!a->paired.empty()) {
+              const size_t comma = a->paired.find(',');
+              if (comma == std::string::npos || comma == 0 || comma + 1 == a->paired.size())
+                throw InputError("--paired: expected A,B (two planner labels)");
+              table = experiments::PairedTable(
+                  experiments::PairedSummaries(rows, a->paired.substr(0, comma),
+                                               a->paired.substr(comma + 1), a->metric),
+                  a->metric);
+            } else if (a->fit) {
+              if (!(a->fit_min > 0) || !(a->fit_max > a->fit_min))
+                throw InputError("--fit-min/--fit-max: need 0 < min < max");
+              table = experiments::FitTable(
+                  experiments::FitReports(rows, a->metric, a->fit_min, a->fit_max));
+            } else {
+              table = experiments::SummaryTable(experiments::GroupSummaries(rows, a->metric),
+                                                a->metric);
+            }
+            std::cout << experiments::RenderTable(table, a->format);
+            return 0;
+          }};
+}
+
+}  // namespace sensepath::cli

@@ -1,0 +1,245 @@
+#include "sensepath/experiments/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "sensepath/core/error.h"
+
+namespace sensepath::experiments {
+
+namespace {
+
+std::string Fmt(double v, int digits = 4) {
+  if (std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;  // no "-0.0000"
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? "\"\"" : std::string(1, c);
+  return q + "\"";
+}
+
+std::string LatexField(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '%' || c == '&' || c == '#' || c == '$') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// Steps are compared after rounding, so 0.177 from a config and 0.17700000001 group together.
+long long StepKey(double step) { return std::llround(step * 1e9); }
+
+}  // namespace
+
+std::string RenderTable(const Table& t, const std::string& format) {
+  std::ostringstream out;
+  if (format == "csv") {
+    for (size_t i = 0; i < t.header.size(); ++i) out << (i ? "," : "") << CsvField(t.header[i]);
+    out << "\n";
+    for (const auto& row : t.rows) {
+      for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << CsvField(row[i]);
+      out << "\n";
+    }
+  } else if (format == "md") {
+    out << "|";
+    for (const auto& h : t.header) out << " " << h << " |";
+    out << "\n|";
+    for (size_t i = 0; i < t.header.size(); ++i) out << (i < 1 ? "---|" : "---:|");
+    out << "\n";
+    for (const auto& row : t.rows) {
+      out << "|";
+      for (const auto& c : row) out << " " << c << " |";
+      out << "\n";
+    }
+  } else if (format == "latex") {
+    out << "\\begin{tabular}{l" << std::string(t.header.size() > 0 ? t.header.size() - 1 : 0, 'r')
+        << "}\n\\hline\n";
+    for (size_t i = 0; i < t.header.size(); ++i)
+      out << (i ? " & " : "") << LatexField(t.header[i]);
+    out << " \\\\\n\\hline\n";
+    for (const auto& row : t.rows) {
+      for (size_t i = 0; i < row.size(); ++i) out << (i ? " & " : "") << LatexField(row[i]);
+      out << " \\\\\n";
+    }
+    out << "\\hline\n\\end{tabular}\n";
+  } else {
+    throw InputError("--format: expected md, csv or latex, got '" + format + "'");
+  }
+  return out.str();
+}
+
+void CheckMetric(const std::string& metric) {
+  static const char* kMetrics[] = {"length_rt",      "length",     "wall_s",
+                                   "time_to_best_s", "nodes_expanded", "peak_nodes",
+                                   "evaluations",    "iterations"};
+  for (const char* m : kMetrics)
+    if (metric == m) return;
+  throw InputError("--metric: unknown metric '" + metric +
+                   "' (known: length_rt, length, wall_s, time_to_best_s, nodes_expanded, "
+                   "peak_nodes, evaluations, iterations)");
+}
+
+double MetricValue(const RunRow& r, const std::string& metric) {
+  if (metric == "length_rt") return r.length_rt;
+  if (metric == "length") return r.length;
+  if (metric == "wall_s") return r.wall_s;
+  if (metric == "time_to_best_s") return r.time_to_best_s;
+  if (metric == "nodes_expanded") return static_cast<double>(r.nodes_expanded);
+  if (metric == "peak_nodes") return static_cast<double>(r.peak_nodes);
+  if (metric == "evaluations") return static_cast<double>(r.evaluations);
+  if (metric == "iterations") return static_cast<double>(r.iterations);
+  CheckMetric(metric);
+  return 0.0;
+}
+
+std::vector<GroupStats> GroupSummaries(const std::vector<RunRow>& rows, const std::string& metric) {
+  CheckMetric(metric);
+  std::map<std::string, int> label_order;
+  for (const RunRow& r : rows) label_order.emplace(r.label, static_cast<int>(label_order.size()));
+  using Key = std::tuple<int, long long, int>;
+  std::map<Key, GroupStats> groups;
+  std::map<Key, std::vector<double>> values;
+  for (const RunRow& r : rows) {
+    const Key k{label_order[r.label], StepKey(r.step_rad), r.targets};
+    GroupStats& g = groups[k];
+    g.label = r.label;
+    g.step_rad = r.step_rad;
+    g.targets = r.targets;
+    ++g.runs;
+    if (r.status != "ok") ++g.not_ok;
+    if (!r.senses_all) {
+      ++g.unsensed;
+      continue;
+    }
+    values[k].push_back(MetricValue(r, metric));
+  }
+  std::vector<GroupStats> out;
+  for (auto& [k, g] : groups) {
+    g.stats = Summarize(values[k]);
+    out.push_back(g);
+  }
+  return out;
+}
+
+Table SummaryTable(const std::vector<GroupStats>& groups, const std::string& metric) {
+  Table t;
+  t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed",
+              "mean_" + metric, "std", "bound_99.7", "min", "max"};
+  for (const GroupStats& g : groups)
+    t.rows.push_back({g.label, Fmt(g.step_rad, 3), std::to_string(g.targets),
+                      std::to_string(g.runs), std::to_string(g.not_ok), std::to_string(g.unsensed),
+                      Fmt(g.stats.mean), Fmt(g.stats.stddev), Fmt(g.stats.bound), Fmt(g.stats.min),
+                      Fmt(g.stats.max)});
+  return t;
+}
+
+std::vector<PairedGroup> PairedSummaries(const std::vector<RunRow>& rows, const std::string& a,
+                                         const std::string& b, const std::string& metric) {
+  CheckMetric(metric);
+  // Pair by (scenario hash, step, seed) within each (step, targets) group.
+  using Pair = std::tuple<long long, int, std::string, int64_t>;
+  std::map<Pair, double> va, vb;
+  bool seen_a = false, seen_b = false;
+  for (const RunRow& r : rows) {
+    if (!r.senses_all) continue;
+    const Pair k{StepKey(r.step_rad), r.targets, r.scenario_hash, r.seed};
+    if (r.label == a) va[k] = MetricValue(r, metric), seen_a = true;
+    if (r.label == b) vb[k] = MetricValue(r, metric), seen_b = true;
+  }
+  if (!seen_a) throw InputError("--paired: no usable runs of planner '" + a + "' in the database");
+  if (!seen_b) throw InputError("--paired: no usable runs of planner '" + b + "' in the database");
+  std::map<std::pair<long long, int>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  std::map<std::pair<long long, int>, double> steps;
+  for (const auto& [k, x] : va) {
+    auto it = vb.find(k);
+    if (it == vb.end()) continue;
+    const std::pair<long long, int> g{std::get<0>(k), std::get<1>(k)};
+    groups[g].first.push_back(x);
+    groups[g].second.push_back(it->second);
+    steps[g] = std::get<0>(k) * 1e-9;
+  }
+  std::vector<PairedGroup> out;
+  for (const auto& [g, ab] : groups) {
+    PairedGroup p;
+    p.a = a;
+    p.b = b;
+    p.step_rad = steps[g];
+    p.targets = g.second;
+    p.stats = SummarizePaired(ab.first, ab.second);
+    out.push_back(p);
+  }
+  return out;
+}
+
+Table PairedTable(const std::vector<PairedGroup>& groups, const std::string& metric) {
+  Table t;
+  t.header = {"difference", "step_rad", "targets", "pairs", "mean_d_" + metric, "std",
+              "mean+3sd", "bound_99.7"};
+  for (const PairedGroup& g : groups)
+    t.rows.push_back({g.a + " - " + g.b, Fmt(g.step_rad, 3), std::to_string(g.targets),
+                      std::to_string(g.stats.n), Fmt(g.stats.mean), Fmt(g.stats.stddev),
+                      Fmt(g.stats.mean_plus_3sd), Fmt(g.stats.bound)});
+  return t;
+}
+
+std::vector<FitReport> FitReports(const std::vector<RunRow>& rows, const std::string& metric,
+                                  double min_step, double max_step) {
+  std::vector<FitReport> out;
+  const double tol = 1e-3;
+  std::map<std::pair<std::string, int>, std::vector<const GroupStats*>> by_label;
+  const std::vector<GroupStats> groups = GroupSummaries(rows, metric);
+  std::vector<std::pair<std::string, int>> order;
+  for (const GroupStats& g : groups) {
+    if (g.step_rad < min_step - tol || g.step_rad > max_step + tol || g.stats.n == 0) continue;
+    const auto key = std::make_pair(g.label, g.targets);
+    if (!by_label.count(key)) order.push_back(key);
+    by_label[key].push_back(&g);
+  }
+  for (const auto& key : order) {
+    const auto& gs = by_label[key];
+    if (gs.size() < 2) continue;
+    std::vector<double> x, y;
+    FitReport f;
+    f.label = key.first;
+    f.targets = key.second;
+    f.min_step = gs.front()->step_rad;
+    f.mean_at_min_step = gs.front()->stats.mean;
+    for (const GroupStats* g : gs) {
+      x.push_back(g->step_rad);
+      y.push_back(g->stats.mean);
+      if (g->step_rad < f.min_step) {
+        f.min_step = g->step_rad;
+        f.mean_at_min_step = g->stats.mean;
+      }
+    }
+    f.steps = static_cast<int>(x.size());
+    f.fit = FitZeroSlopeQuadratic(x, y);
+    // §4.2.1: "the average path length at a step size of 0.177 radians is only 1.8 % longer
+    // than the predicted average path length at a step size of zero radians".
+    f.gap_percent = f.fit.b != 0.0 ? (f.mean_at_min_step - f.fit.b) / f.fit.b * 100.0 : 0.0;
+    out.push_back(f);
+  }
+  return out;
+}
+
+Table FitTable(const std::vector<FitReport>& fits) {
+  Table t;
+  t.header = {"planner", "targets", "steps", "a", "b (zero step)", "min_step", "mean_at_min_step",
+              "gap_%", "rms"};
+  for (const FitReport& f : fits)
+    t.rows.push_back({f.label, std::to_string(f.targets), std::to_string(f.steps), Fmt(f.fit.a),
+                      Fmt(f.fit.b), Fmt(f.min_step, 3), Fmt(f.mean_at_min_step), Fmt(f.gap_percent, 2),
+                      Fmt(f.fit.rms)});
+  return t;
+}
+
+}  // namespace sensepath::experiments

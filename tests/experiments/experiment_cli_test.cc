@@ -1,0 +1,244 @@
+// End-to-end tests of the experiment verbs: generate, experiment (errors, SIGKILL and resume,
+// shards and merge), report, and the quick figure pipeline.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "sensepath/core/scenario.h"
+#include "sensepath/experiments/generate.h"
+#include "sensepath/experiments/results_db.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using sensepath::experiments::ResultsDb;
+using sensepath::experiments::RunRow;
+
+struct RunResult {
+  int code;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ExperimentCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sensepath_expcli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    const char* bin = std::getenv("SENSEPATH_BIN");
+    bin_ = fs::absolute(bin ? bin : "build/bin/sensepath").string();
+    // The ctest ENVIRONMENT list carries SENSEPATH_BIN only; the source dir is compiled in.
+    const char* src = std::getenv("SENSEPATH_SOURCE");
+    source_ = fs::absolute(src ? src : SENSEPATH_SOURCE_DIR).string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  RunResult Sensepath(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && timeout 120 '" + bin_ + "' " + args +
+                            " > out.txt 2> err.txt < /dev/null";
+    const int status = std::system(cmd.c_str());
+    return {WEXITSTATUS(status), Slurp(dir_ / "out.txt"), Slurp(dir_ / "err.txt")};
+  }
+  void ExpectOneLineError(const std::string& args, const std::string& what) {
+    const RunResult r = Sensepath(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.code, 3) << args << " (internal error)";
+    EXPECT_LT(r.code, 128) << args << " (crashed)";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
+  }
+  // Rows without the columns that depend on timing or host.
+  static std::vector<std::string> Stable(const std::string& db_path) {
+    ResultsDb db(db_path);
+    std::vector<std::string> out;
+    for (const RunRow& r : db.Rows()) {
+      json p = json::parse(r.path_json);
+      p.erase("stats");
+      out.push_back(r.run_key + "|" + r.scenario_id + "|" + r.label + "|" + r.options + "|" +
+                    std::to_string(r.step_rad) + "|" + r.status + "|" +
+                    std::to_string(r.length) + "|" + p.dump());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  fs::path dir_;
+  std::string bin_, source_;
+};
+
+TEST_F(ExperimentCli, GenerateSameSeedSameBytes) {
+  ASSERT_EQ(Sensepath("generate --targets 4 --count 50 --seed 9 --out a.jsonl").code, 0);
+  ASSERT_EQ(Sensepath("generate --targets 4 --count 50 --seed 9 --out b.jsonl").code, 0);
+  const std::string a = Slurp(dir_ / "a.jsonl");
+  EXPECT_EQ(a, Slurp(dir_ / "b.jsonl"));
+  sensepath::experiments::GenerateOptions o;
+  o.targets = 4;
+  o.count = 50;
+  o.seed = 9;
+  EXPECT_EQ(a, sensepath::ScenariosToJsonLines(sensepath::experiments::GenerateScenarios(o)));
+  const auto back = sensepath::ReadScenarios((dir_ / "a.jsonl").string());
+  ASSERT_EQ(back.size(), 50u);
+  EXPECT_EQ(back[0].targets.size(), 4u);
+  const RunResult stdout_run = Sensepath("generate --targets 4 --count 50 --seed 9");
+  EXPECT_EQ(stdout_run.out, a);
+  EXPECT_NE(Sensepath("generate --targets 4 --count 50 --seed 10").out, a);
+  ASSERT_EQ(Sensepath("generate --targets 2 --count 3 --format targets --out t.txt").code, 0);
+  EXPECT_EQ(sensepath::ReadScenarios((dir_ / "t.txt").string()).size(), 3u);
+  ExpectOneLineError("generate --count 0", "--count");
+  ExpectOneLineError("generate --format xml", "--format");
+}
+
+const char* kConfig = R"(name: sweep
+scenarios:
+  generate: {targets: [2, 3], count: 6, seed: 4}
+planners:
+  - name: potential-single
+  - {name: potential-single, label: along, options: {sensing: along}}
+  - {name: lrta, optional: true}
+steps_rad: [0.235, 0.353]
+time_limit_s: 60
+)";
+
+TEST_F(ExperimentCli, BadConfigsGiveOneLineNamingTheField) {
+  Write("unknown.yaml", "scenarios: {generate: {targets: 3, count: 2}}\nplanners: [warp-drive]\n");
+  ExpectOneLineError("experiment unknown.yaml", "planners[0].name: unknown planner 'warp-drive'");
+  Write("missing.yaml", "scenarios: {generate: {targets: 3, count: 2}}\n");
+  ExpectOneLineError("experiment missing.yaml", "planners: missing field");
+  Write("missing2.yaml", "scenarios: {generate: {targets: 3}}\nplanners: [potential-single]\n");
+  ExpectOneLineError("experiment missing2.yaml", "scenarios.generate.count: missing field");
+  Write("negative.yaml", "scenarios: {generate: {targets: 3, count: 2}}\nplanners: [potential-single]\n"
+                         "steps_rad: [0.2, -0.3]\n");
+  ExpectOneLineError("experiment negative.yaml", "steps_rad: every step must be positive");
+  Write("nofile.yaml", "scenarios: {file: gone.jsonl}\nplanners: [potential-single]\n");
+  ExpectOneLineError("experiment nofile.yaml", "scenarios.file");
+  ExpectOneLineError("experiment nofile.yaml", "gone.jsonl");
+  Write("badopt.json", R"({"scenarios": {"generate": {"targets": 3, "count": 2}},
+    "planners": [{"name": "potential-single", "options": {"warp": 9}}]})");
+  ExpectOneLineError("experiment badopt.json", "planners[0].options");
+  Write("malformed.json", "{\"scenarios\": ");
+  ExpectOneLineError("experiment malformed.json", "malformed JSON");
+  ExpectOneLineError("experiment absent.yaml", "absent.yaml");
+  Write("ok.yaml", kConfig);
+  ExpectOneLineError("experiment ok.yaml --shard 3/2", "--shard");
+  ExpectOneLineError("experiment ok.yaml --db /nonexistent/dir/x.sqlite", "--db");
+}
+
+TEST_F(ExperimentCli, QuickConfigRunsAndResumes) {
+  const std::string quick = source_ + "/experiments/configs/quick.yaml";
+  RunResult r = Sensepath("experiment '" + quick + "' --db q.sqlite --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("runs done"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("\r"), std::string::npos) << "no progress bar when stderr is a file";
+  const int64_t n = ResultsDb((dir_ / "q.sqlite").string()).Count();
+  EXPECT_GT(n, 0);
+  r = Sensepath("experiment '" + quick + "' --db q.sqlite --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find(" 0 runs done, " + std::to_string(n) + " already"), std::string::npos) << r.err;
+}
+
+TEST_F(ExperimentCli, SigkillLosesOnlyRunsInFlightAndResumeEqualsOneRun) {
+  // ~6000 fast runs: long enough to be killed part way.
+  Write("big.yaml", "name: big\nscenarios: {generate: {targets: 3, count: 1000, seed: 2}}\n"
+                    "planners: [potential-single, {name: potential-single, label: along, "
+                    "options: {sensing: along}}]\nsteps_rad: [0.177, 0.235, 0.294]\n");
+  ASSERT_EQ(Sensepath("experiment big.yaml --db whole.sqlite --jobs 2").code, 0);
+  const auto whole = Stable((dir_ / "whole.sqlite").string());
+  ASSERT_EQ(whole.size(), 6000u);
+
+  const std::string db = (dir_ / "killed.sqlite").string();
+  const std::string config = (dir_ / "big.yaml").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(bin_.c_str(), bin_.c_str(), "experiment", config.c_str(), "--db", db.c_str(), "--jobs",
+          "2", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int64_t seen = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!fs::exists(db)) continue;
+    try {
+      seen = ResultsDb(db).Count();
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (seen >= 300) break;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const int64_t kept = ResultsDb(db).Count();
+  EXPECT_GE(kept, seen);
+  EXPECT_LT(kept, 6000) << "the run finished before it was killed; the test proves less";
+  const RunResult r = Sensepath("experiment big.yaml --db killed.sqlite --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(kept) + " already"), std::string::npos) << r.err;
+  EXPECT_EQ(Stable(db), whole);
+}
+
+TEST_F(ExperimentCli, ShardsMergeToOneRun) {
+  Write("s.yaml", kConfig);
+  ASSERT_EQ(Sensepath("experiment s.yaml --db all.sqlite").code, 0);
+  for (int k = 1; k <= 3; ++k) {
+    const RunResult r = Sensepath("experiment s.yaml --jobs 1 --shard " + std::to_string(k) +
+                                  "/3 --db part" + std::to_string(k) + ".sqlite");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const RunResult m = Sensepath("merge merged.sqlite part1.sqlite part2.sqlite part3.sqlite");
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.err.find("48 runs added"), std::string::npos) << m.err;
+  EXPECT_EQ(Stable((dir_ / "merged.sqlite").string()), Stable((dir_ / "all.sqlite").string()));
+  ExpectOneLineError("merge out.sqlite nothere.sqlite", "nothere.sqlite");
+}
+
+TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
+  Write("s.yaml", kConfig);
+  ASSERT_EQ(Sensepath("experiment s.yaml --db r.sqlite").code, 0);
+  RunResult r = Sensepath("report --db r.sqlite");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| potential-single | 0.235 | 2 | 6 |"), std::string::npos) << r.out;
+  r = Sensepath("report --db r.sqlite --format csv --metric wall_s");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("planner,step_rad,targets,runs,not_ok,unsensed,mean_wall_s", 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 2 * 2 * 2);
+  r = Sensepath("report --db r.sqlite --format latex --paired along,potential-single");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\\begin{tabular}"), std::string::npos);
+  EXPECT_NE(r.out.find("mean+3sd"), std::string::npos);
+  r = Sensepath("report --db r.sqlite --fit --fit-min 0.2 --fit-max 0.4");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("b (zero step)"), std::string::npos);
+  ExpectOneLineError("report --db r.sqlite --metric speed", "--metric");
+  ExpectOneLineError("report --db none.sqlite", "none.sqlite");
+  ExpectOneLineError("report --db r.sqlite --paired along,ghost", "ghost");
+}
+
+}  // namespace

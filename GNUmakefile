@@ -30,6 +30,11 @@ test-asan: deps build-asan/CMakeCache.txt
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
+# Every thesis figure (experiments/plots/make-figures) into build/figures; QUICK=1: the reduced
+# configs of experiments/configs/figures/quick into build/figures-quick, in under 3 minutes.
+figures: deps build
+	experiments/plots/make-figures $(if $(QUICK),--quick) --bin $(SENSEPATH) --jobs $(JOBS)
+
 bench: deps build
 	@experiments/bench/run-all $(BUILD)
 

@@ -271,8 +271,8 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
       throw InputError(where + "label: duplicate label '" + spec.label + "'");
     c.planners.push_back(std::move(spec));
   }
-  if (c.planners.empty())
-    throw InputError("planners: none of the listed planners is registered");
+  // Every planner optional and none registered yet: a valid config with nothing to run (the
+  // figure scripts then say which planners are missing).
 
   // Steps (§3.1.2: dpsi = dS / R_t), as radians or as lengths in the scenarios' unit.
   if (j.contains("steps_rad") && j.contains("steps_ft"))

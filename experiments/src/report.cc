@@ -12,8 +12,17 @@ namespace sensepath::experiments {
 
 namespace {
 
-std::string Fmt(double v, int digits = 4) {
-  if (std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;  // no "-0.0000"
+// Statistics with 6 significant digits (times of the potential fields are microseconds);
+// steps with a fixed number of decimals.
+std::string Fmt(double v) {
+  if (std::fabs(v) < 1e-12) v = 0.0;  // no "-0"
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string Fixed(double v, int digits) {
+  if (std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
@@ -135,7 +144,7 @@ Table SummaryTable(const std::vector<GroupStats>& groups, const std::string& met
   t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed",
               "mean_" + metric, "std", "bound_99.7", "min", "max"};
   for (const GroupStats& g : groups)
-    t.rows.push_back({g.label, Fmt(g.step_rad, 3), std::to_string(g.targets),
+    t.rows.push_back({g.label, Fixed(g.step_rad, 3), std::to_string(g.targets),
                       std::to_string(g.runs), std::to_string(g.not_ok), std::to_string(g.unsensed),
                       Fmt(g.stats.mean), Fmt(g.stats.stddev), Fmt(g.stats.bound), Fmt(g.stats.min),
                       Fmt(g.stats.max)});
@@ -185,7 +194,7 @@ Table PairedTable(const std::vector<PairedGroup>& groups, const std::string& met
   t.header = {"difference", "step_rad", "targets", "pairs", "mean_d_" + metric, "std",
               "mean+3sd", "bound_99.7"};
   for (const PairedGroup& g : groups)
-    t.rows.push_back({g.a + " - " + g.b, Fmt(g.step_rad, 3), std::to_string(g.targets),
+    t.rows.push_back({g.a + " - " + g.b, Fixed(g.step_rad, 3), std::to_string(g.targets),
                       std::to_string(g.stats.n), Fmt(g.stats.mean), Fmt(g.stats.stddev),
                       Fmt(g.stats.mean_plus_3sd), Fmt(g.stats.bound)});
   return t;
@@ -237,7 +246,7 @@ Table FitTable(const std::vector<FitReport>& fits) {
               "gap_%", "rms"};
   for (const FitReport& f : fits)
     t.rows.push_back({f.label, std::to_string(f.targets), std::to_string(f.steps), Fmt(f.fit.a),
-                      Fmt(f.fit.b), Fmt(f.min_step, 3), Fmt(f.mean_at_min_step), Fmt(f.gap_percent, 2),
+                      Fmt(f.fit.b), Fixed(f.min_step, 3), Fmt(f.mean_at_min_step), Fixed(f.gap_percent, 3),
                       Fmt(f.fit.rms)});
   return t;
 }

@@ -241,4 +241,27 @@ TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
   ExpectOneLineError("report --db r.sqlite --paired along,ghost", "ghost");
 }
 
+// Every figure of issue 6 item 6, by thesis number.
+const char* kFigures[] = {"fig2_6", "fig2_9", "fig3_11", "fig3_13", "fig3_14", "fig3_15",
+                          "fig3_16", "fig3_17", "fig3_19", "fig3_20", "fig4_1", "fig4_2",
+                          "fig4_3", "fig4_4", "fig4_5", "fig4_6", "fig4_7", "fig4_8",
+                          "fig4_9", "fig4_10", "fig4_11", "fig4_12", "fig4_13", "fig4_14",
+                          "fig4_15", "fig4_16"};
+
+TEST_F(ExperimentCli, QuickFiguresPipelineWritesEveryFigure) {
+  const std::string cmd = "cd '" + dir_.string() + "' && timeout 170 '" + source_ +
+                          "/experiments/plots/make-figures' --quick --bin '" + bin_ +
+                          "' --out figs --max-scenarios 3 --time-limit 0.5 > fig.out 2> fig.err";
+  const int status = std::system(cmd.c_str());
+  ASSERT_EQ(WEXITSTATUS(status), 0) << Slurp(dir_ / "fig.err");
+  for (const char* f : kFigures)
+    for (const char* ext : {".png", ".pdf", ".txt"}) {
+      const fs::path p = dir_ / "figs" / (std::string(f) + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 0u) << p;
+    }
+  const std::string caption = Slurp(dir_ / "figs" / "fig4_13.txt");
+  EXPECT_NE(caption.find("potential-single"), std::string::npos) << caption;
+}
+
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -31,18 +32,23 @@ Command AddExperimentCommand(CLI::App& parent) {
   app->add_option("--jobs", a->jobs, "Parallel runs (default: hardware threads)");
   app->add_option("--shard", a->shard, "Run only slice K of N of the run list, K/N with 1<=K<=N");
   app->add_option("--max-scenarios", a->max_scenarios,
-                  "Keep only the first N scenarios of the config (smoke tests)");
+                  "Keep only the first N scenarios of each target count (smoke tests)");
   app->add_option("--time-limit", a->time_limit,
                   "Override the config's per-run time limit, s (0 = none)");
-  app->add_flag("--dry-run", a->dry_run, "Validate the config and print the run count only");
+  app->add_flag("--dry-run", a->dry_run,
+                "Validate the config and print what it would run as one JSON line (no database)");
   return {app, [a]() -> int {
             const auto registry = experiments::BuiltinRegistry();
             experiments::ExperimentConfig config =
                 experiments::ReadExperimentConfig(a->config, registry);
             if (a->max_scenarios < 0) throw InputError("--max-scenarios must be non-negative");
-            if (a->max_scenarios > 0 &&
-                static_cast<size_t>(a->max_scenarios) < config.scenarios.size())
-              config.scenarios.resize(a->max_scenarios);
+            if (a->max_scenarios > 0) {  // the first N of every target count
+              std::map<size_t, int> kept;
+              std::vector<Scenario> subset;
+              for (Scenario& s : config.scenarios)
+                if (++kept[s.targets.size()] <= a->max_scenarios) subset.push_back(std::move(s));
+              config.scenarios = std::move(subset);
+            }
             if (a->time_limit != -1.0) {
               if (!std::isfinite(a->time_limit) || a->time_limit < 0)
                 throw InputError("--time-limit must be non-negative");
@@ -56,10 +62,19 @@ Command AddExperimentCommand(CLI::App& parent) {
             o.progress_bar = isatty(STDERR_FILENO) != 0;
             if (a->dry_run) {
               const auto runs = experiments::Shard(experiments::ExpandRuns(config), o.shard_k, o.shard_n);
-              std::cout << config.name << ": " << config.scenarios.size() << " scenarios, "
-                        << config.planners.size() << " planners, " << config.steps_rad.size()
-                        << " steps, " << config.seeds.size() << " seeds: " << runs.size()
-                        << " runs\n";
+              nlohmann::json j = {{"name", config.name},
+                                  {"scenarios", config.scenarios.size()},
+                                  {"steps_rad", config.steps_rad},
+                                  {"seeds", config.seeds},
+                                  {"time_limit_s", config.time_limit_s},
+                                  {"node_limit", config.node_limit},
+                                  {"skipped_planners", config.skipped_planners},
+                                  {"runs", runs.size()}};
+              nlohmann::json planners = nlohmann::json::array();
+              for (const auto& p : config.planners)
+                planners.push_back({{"name", p.name}, {"label", p.label}, {"options", p.options}});
+              j["planners"] = planners;
+              std::cout << j.dump() << "\n";
               return 0;
             }
             const std::string db_path = a->db.empty() ? config.name + ".sqlite" : a->db;

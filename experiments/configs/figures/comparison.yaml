@@ -1,0 +1,14 @@
+# Comparison of the six discrete planners (thesis §4.3, Figs. 4.12-4.13) at dpsi = 0.177 rad,
+# 3-target scenarios, one minute per run (thesis: 2,000 scenarios).
+name: comparison
+scenarios:
+  generate: {targets: 3, count: 300, seed: 2003}
+planners:
+  - name: potential-single
+  - {name: potential-multi, optional: true}
+  - {name: branch-single, optional: true}
+  - {name: branch-multi, optional: true}
+  - {name: lrta, optional: true}
+  - {name: nilrta, optional: true}
+steps_rad: [0.177]
+time_limit_s: 60

@@ -1,0 +1,15 @@
+# QUICK=1 variant of ../comparison.yaml: fewer scenarios and steps, 1 s per run, same planners.
+# Comparison of the six discrete planners (thesis §4.3, Figs. 4.12-4.13) at dpsi = 0.177 rad,
+# 3-target scenarios, one minute per run (thesis: 2,000 scenarios).
+name: comparison
+scenarios:
+  generate: {targets: 3, count: 4, seed: 2003}
+planners:
+  - name: potential-single
+  - {name: potential-multi, optional: true}
+  - {name: branch-single, optional: true}
+  - {name: branch-multi, optional: true}
+  - {name: lrta, optional: true}
+  - {name: nilrta, optional: true}
+steps_rad: [0.177]
+time_limit_s: 1

@@ -1,0 +1,708 @@
+"""Every thesis figure of issue 6 item 6, drawn from the experiment databases.
+
+Each figure function takes the loaded experiments and returns (matplotlib figure, caption).
+Statistics (means, sigma, the 99.7 % bound of thesis §4.1.2, paired differences, the §4.2.1
+fit) come from `sensepath report`, so they have one implementation (experiments/src/stats.cc);
+raw rows (paths, histograms, tree depths) are read from the SQLite databases directly.
+A figure whose planners are not registered yet is still written, from whatever data exists,
+and its caption names the missing planners. Nothing is ever made up.
+"""
+
+import csv
+import io
+import json
+import math
+import sqlite3
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+PDF_BINS = 5000  # thesis §4.1.2
+
+
+class Experiment:
+    """One config's database plus what the config asked for (`experiment --dry-run`)."""
+
+    def __init__(self, sensepath, config, db, quick, extra_args=()):
+        self.sensepath = sensepath
+        self.config = config
+        self.db = db
+        self.quick = quick
+        self.meta = json.loads(
+            subprocess.run([sensepath, "experiment", config, "--dry-run", *extra_args], check=True,
+                           capture_output=True, text=True).stdout)
+        self.name = self.meta["name"]
+        con = sqlite3.connect(db)
+        con.row_factory = sqlite3.Row
+        self._rows = [dict(r) for r in con.execute("SELECT * FROM runs ORDER BY rowid")]
+        con.close()
+        self._reports = {}
+
+    # Labels in config order that have data; and those the config lists but could not run.
+    def labels(self):
+        present = {r["label"] for r in self._rows}
+        order = [p["label"] for p in self.meta["planners"]]
+        return [l for l in order if l in present] + sorted(present - set(order))
+
+    def missing(self, wanted=None):
+        skipped = list(self.meta.get("skipped_planners", []))
+        if wanted is not None:
+            skipped = [w for w in wanted if w in skipped or w not in self.labels()]
+        return skipped
+
+    def rows(self, label=None, step=None, targets=None, usable=True):
+        out = []
+        for r in self._rows:
+            if label is not None and r["label"] != label:
+                continue
+            if step is not None and abs(r["step_rad"] - step) > 1e-6:
+                continue
+            if targets is not None and r["targets"] != targets:
+                continue
+            if usable and not r["senses_all"]:
+                continue
+            out.append(r)
+        return out
+
+    def _report(self, *args):
+        key = tuple(args)
+        if key not in self._reports:
+            text = subprocess.run([self.sensepath, "report", "--db", self.db, "--format", "csv",
+                                   *args], check=True, capture_output=True, text=True).stdout
+            self._reports[key] = list(csv.DictReader(io.StringIO(text)))
+        return self._reports[key]
+
+    def stats(self, metric="length_rt"):
+        """Rows of `sensepath report`: planner, step_rad, targets, runs, mean_<metric>, ..."""
+        out = []
+        for r in self._report("--metric", metric):
+            out.append({"label": r["planner"], "step": float(r["step_rad"]),
+                        "targets": int(r["targets"]), "runs": int(r["runs"]),
+                        "not_ok": int(r["not_ok"]), "mean": float(r["mean_" + metric]),
+                        "std": float(r["std"]), "bound": float(r["bound_99.7"])})
+        return out
+
+    def paired(self, a, b, metric="length_rt"):
+        try:
+            rows = self._report("--metric", metric, "--paired", a + "," + b)
+        except subprocess.CalledProcessError:
+            return []
+        return [{"step": float(r["step_rad"]), "targets": int(r["targets"]),
+                 "n": int(r["pairs"]), "mean": float(r["mean_d_" + metric]),
+                 "std": float(r["std"]), "m3s": float(r["mean+3sd"])} for r in rows]
+
+    def fit(self, metric="length_rt"):
+        rows = self._report("--metric", metric, "--fit")
+        return [{"label": r["planner"], "targets": int(r["targets"]), "a": float(r["a"]),
+                 "b": float(r["b (zero step)"]), "min_step": float(r["min_step"]),
+                 "mean_min": float(r["mean_at_min_step"]), "gap": float(r["gap_%"])}
+                for r in rows]
+
+    def describe(self, labels=None, rows=None):
+        """What was run, for a caption."""
+        rows = self._rows if rows is None else rows
+        labels = labels if labels is not None else self.labels()
+        if not rows:
+            return (f"Ran config {self.name}{' (QUICK)' if self.quick else ''}: no runs (it lists "
+                    f"{self.meta['scenarios']} scenarios, steps "
+                    f"{fmt_list(round(s, 3) for s in self.meta['steps_rad'])} rad).")
+        scen = sorted({r["scenario_hash"] for r in rows})
+        targets = sorted({r["targets"] for r in rows})
+        steps = sorted({round(r["step_rad"], 3) for r in rows})
+        limit = self.meta.get("time_limit_s", 0)
+        not_ok = sum(1 for r in rows if r["status"] != "ok")
+        text = (f"Ran config {self.name}{' (QUICK)' if self.quick else ''}: "
+                f"{len(scen)} scenarios, {len(rows)} runs, targets {fmt_list(targets)}, "
+                f"planners {fmt_list(labels) or 'none'}, steps {fmt_list(steps)} rad, "
+                f"time limit {limit:g} s per run ({not_ok} runs stopped by a limit or failed).")
+        return text
+
+
+def fmt_list(values):
+    return ", ".join(str(v) for v in values)
+
+
+def missing_note(missing):
+    if not missing:
+        return ""
+    return (" Missing (planner not registered yet, so not run): " + ", ".join(missing) + ".")
+
+
+# ---------------------------------------------------------------------------------------------
+# Paths: fly the segments of a plan (DESIGN.md: L/R at the turn radius, S straight).
+
+def pose_along(plan, s_query=None, samples_per_rt=40):
+    """Points of the path, and the pose at arc length s_query if given."""
+    st = plan["start"]
+    x, y, h = st["x"], st["y"], st["heading"]
+    r = plan["turn_radius"]
+    pts = [(x, y)]
+    s = 0.0
+    pose_at = None
+    for seg in plan["segments"]:
+        length = seg["length"]
+        n = max(2, int(math.ceil(length / r * samples_per_rt)))
+        for i in range(1, n + 1):
+            ds = length * i / n
+            px, py, ph = advance(x, y, h, seg["kind"], ds, r)
+            pts.append((px, py))
+            if s_query is not None and pose_at is None and s + ds >= s_query - 1e-9:
+                pose_at = advance(x, y, h, seg["kind"], s_query - s, r)
+        x, y, h = advance(x, y, h, seg["kind"], length, r)
+        s += length
+    if s_query is not None and pose_at is None:
+        pose_at = (x, y, h)
+    return np.array(pts), pose_at
+
+
+def advance(x, y, h, kind, ds, r):
+    if kind == "S":
+        return x + ds * math.cos(h), y + ds * math.sin(h), h
+    d = 1.0 if kind == "L" else -1.0
+    h1 = h + d * ds / r
+    return x + d * r * (math.sin(h1) - math.sin(h)), y - d * r * (math.cos(h1) - math.cos(h)), h1
+
+
+def footprint_polygon(sensor):
+    if sensor.get("type", "rectangle") == "rectangle":
+        a, c = sensor["along_track"] / 2, sensor["cross_track"] / 2
+        return [(a, c), (-a, c), (-a, -c), (a, -c)]
+    return [tuple(v) for v in sensor["vertices"]]
+
+
+def draw_plan(ax, row, color="C0", label=None, footprints=True):
+    scenario = json.loads(row["scenario_json"])
+    plan = json.loads(row["path_json"])
+    pts, _ = pose_along(plan)
+    ax.plot(pts[:, 0], pts[:, 1], color=color, lw=1.6, label=label)
+    if footprints:
+        poly = footprint_polygon(scenario.get("sensor", {"along_track": 820, "cross_track": 2000}))
+        for v in plan.get("visits", []):
+            _, (px, py, ph) = pose_along(plan, v["s"])
+            c, s = math.cos(ph), math.sin(ph)
+            world = [(px + c * bx - s * by, py + s * bx + c * by) for bx, by in poly]
+            world.append(world[0])
+            w = np.array(world)
+            ax.fill(w[:, 0], w[:, 1], color=color, alpha=0.15)
+            ax.plot(w[:, 0], w[:, 1], color=color, lw=0.6)
+    return scenario, plan
+
+
+def draw_scenario(ax, scenario):
+    v = scenario["vehicle"]
+    t = np.array(scenario["targets"])
+    ax.plot(t[:, 0], t[:, 1], "k*", ms=10, label="targets")
+    r = v.get("turn_radius", 1700.0)
+    ax.annotate("", xy=(v["x"] + 0.4 * r * math.cos(v["heading"]),
+                        v["y"] + 0.4 * r * math.sin(v["heading"])),
+                xytext=(v["x"], v["y"]), arrowprops=dict(arrowstyle="->", lw=1.5))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (ft)")
+    ax.set_ylabel("y (ft)")
+
+
+def set_log_if_positive(ax):
+    """Log y axis when every plotted value is positive (times of fast planners can be 0)."""
+    ys = [y for line in ax.get_lines() for y in np.atleast_1d(line.get_ydata())]
+    ys += [p.get_height() for p in ax.patches if hasattr(p, "get_height")]
+    if ys and min(ys) > 0:
+        ax.set_yscale("log")
+
+
+def no_data(ax, text):
+    ax.text(0.5, 0.5, text, ha="center", va="center", wrap=True, transform=ax.transAxes)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def path_figure(exp, number, label, title, pick=0, fallback=False):
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    rows = exp.rows(label=label)
+    used = label
+    note = ""
+    if not rows and fallback and exp.labels():
+        used = exp.labels()[0]
+        rows = exp.rows(label=used)
+        note = f" {label} has no data, so the path shown is {used}'s."
+    if not rows:
+        no_data(ax, f"No data: planner '{label}' is not registered yet.")
+        caption = (f"Thesis Fig. {number}: {title}. Not drawn: {label} has no runs."
+                   + missing_note([label]) + " " + exp.describe())
+        return fig, caption
+    row = rows[pick % len(rows)]
+    scenario, plan = draw_plan(ax, row, label=used)
+    draw_scenario(ax, scenario)
+    ax.set_title(f"Fig. {number}: {used}, {row['length_rt']:.2f} Rt")
+    ax.legend(loc="best", fontsize=8)
+    caption = (f"Thesis Fig. {number}: {title}. Planner {used}, scenario {row['scenario_id']}, "
+               f"step {row['step_rad']:.3f} rad, length {row['length_rt']:.3f} Rt, status "
+               f"{row['status']}; footprints at each target's first sensing.{note} "
+               + exp.describe(rows=[row], labels=[used]))
+    return fig, caption
+
+
+# ---------------------------------------------------------------------------------------------
+# Statistics figures.
+
+def preferred(exp, wanted):
+    """The first wanted label with data, else the first label with data."""
+    for w in wanted:
+        if w in exp.labels():
+            return w
+    return exp.labels()[0] if exp.labels() else None
+
+
+def fig4_1(exps):
+    exp = exps["step-size"]
+    label = preferred(exp, ["lrta"])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if label is None:
+        no_data(ax, "No data.")
+        return fig, "Thesis Fig. 4.1: histogram of path lengths. No data." + missing_note(exp.missing())
+    step = min(r["step_rad"] for r in exp.rows(label=label))
+    x = [r["length_rt"] for r in exp.rows(label=label, step=step)]
+    ax.hist(x, bins=max(10, min(60, len(x) // 5)), color="C0", edgecolor="k", lw=0.3)
+    ax.set_xlabel("path length (Rt)")
+    ax.set_ylabel("number of scenarios")
+    ax.set_title(f"Fig. 4.1: path lengths, {label}, step {step:.3f} rad")
+    caption = (f"Thesis Fig. 4.1: bimodal path-length data (histogram), {label} at step "
+               f"{step:.3f} rad (thesis: LRTA*)." + missing_note(exp.missing(["lrta"])) + " "
+               + exp.describe(labels=[label], rows=exp.rows(label=label, step=step)))
+    return fig, caption
+
+
+def fig4_2(exps):
+    exp = exps["step-size"]
+    label = preferred(exp, ["lrta"])
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.8))
+    if label is None:
+        for ax in axes:
+            no_data(ax, "No data.")
+        return fig, "Thesis Fig. 4.2: short and long paths. No data." + missing_note(exp.missing())
+    step = min(r["step_rad"] for r in exp.rows(label=label))
+    rows = sorted(exp.rows(label=label, step=step), key=lambda r: r["length_rt"])
+    picks = [rows[len(rows) // 10], rows[-1 - len(rows) // 10]]
+    for ax, row, what in zip(axes, picks, ["short", "long"]):
+        scenario, _ = draw_plan(ax, row, label=label)
+        draw_scenario(ax, scenario)
+        ax.set_title(f"{what}: {row['length_rt']:.2f} Rt")
+    caption = (f"Thesis Fig. 4.2: a short and a long path (10th and 90th percentile of length), "
+               f"{label} at step {step:.3f} rad, scenarios {picks[0]['scenario_id']} and "
+               f"{picks[1]['scenario_id']}." + missing_note(exp.missing(["lrta"])) + " "
+               + exp.describe(labels=[label], rows=rows))
+    return fig, caption
+
+
+def fig4_3(exps):
+    exp = exps["step-size"]
+    label = preferred(exp, ["lrta"])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if label is None:
+        no_data(ax, "No data.")
+        return fig, "Thesis Fig. 4.3: pdf. No data." + missing_note(exp.missing())
+    step = min(r["step_rad"] for r in exp.rows(label=label))
+    x = np.array([r["length_rt"] for r in exp.rows(label=label, step=step)])
+    st = [s for s in exp.stats() if s["label"] == label and abs(s["step"] - step) < 1e-3][0]
+    mu, sd = st["mean"], st["std"]
+    if sd > 0:
+        z = (x - mu) / sd
+        counts, edges = np.histogram(z, bins=PDF_BINS)
+        dz = edges[1] - edges[0]
+        p = counts / (len(x) * dz)  # P_i = f_i / (N dz_i), §4.1.2
+        cum = np.cumsum(p * dz)     # sum_{z_i <= a} P_i dz_i
+        a = (st["bound"] - mu) / sd
+        z0 = max(-mu / sd, edges[0])  # lower end of the interval: length 0
+        ax.hist(z, bins=min(40, max(5, len(x) // 5)), density=True, color="C0", alpha=0.6,
+                label="pdf (coarse bins, for display)")
+        ax.axvspan(z0, a, color="C1", alpha=0.15, label="99.7 % region")
+        ax.axvline(a, color="C1", lw=1.2)
+        ax.set_xlabel("z = (length - mean) / sigma")
+        ax.set_ylabel("P(z)")
+        ax2 = ax.twinx()
+        ax2.step(edges[1:], cum, where="post", color="C3", lw=1.0,
+                 label="sum P_i dz_i, 5,000 bins")
+        ax2.axhline(0.997, color="C3", lw=0.6, ls=":")
+        ax2.set_ylim(0, 1.05)
+        ax2.set_ylabel("cumulative probability")
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = ax2.get_legend_handles_labels()
+        ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="upper left")
+    ax.set_title(f"Fig. 4.3: {label}, step {step:.3f} rad, 99.7 % bound {st['bound']:.2f} Rt")
+    caption = (f"Thesis Fig. 4.3: the normalised pdf of z-scores (5,000-bin histogram, §4.1.2) of "
+               f"the Fig. 4.1 data with the one-sided 99.7 % region [0, {st['bound']:.3f} Rt] "
+               f"(mean {mu:.3f} Rt, sigma {sd:.3f} Rt); thesis example: 99 % below 7.62 Rt."
+               + missing_note(exp.missing(["lrta"])) + " "
+               + exp.describe(labels=[label], rows=exp.rows(label=label, step=step)))
+    return fig, caption
+
+
+def series_vs_step(ax, exp, labels, metric, ylabel, bound=True, targets=None):
+    stats = exp.stats(metric)
+    drawn = []
+    for i, label in enumerate(labels):
+        s = sorted([r for r in stats if r["label"] == label and
+                    (targets is None or r["targets"] == targets)], key=lambda r: r["step"])
+        if not s:
+            continue
+        x = [r["step"] for r in s]
+        ax.plot(x, [r["mean"] for r in s], "o-", color=f"C{i}", label=f"{label} mean")
+        if bound:
+            ax.plot(x, [r["bound"] for r in s], "--", color=f"C{i}", lw=0.9,
+                    label=f"{label} 99.7 % bound")
+        drawn.append(label)
+    ax.set_xlabel("step dpsi (rad)")
+    ax.set_ylabel(ylabel)
+    if drawn:
+        ax.legend(fontsize=7)
+    else:
+        no_data(ax, "No data for " + ", ".join(labels))
+    return drawn
+
+
+def tree_labels(exp, wanted):
+    """Wanted labels with data; if none, every label with data (stand-ins, named in captions)."""
+    have = [w for w in wanted if w in exp.labels()]
+    return have if have else exp.labels()
+
+
+def fig4_6(exps):
+    exp = exps["step-size"]
+    wanted = ["lrta", "nilrta"]
+    labels = tree_labels(exp, wanted)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    drawn = series_vs_step(axes[0], exp, labels, "length_rt", "path length (Rt)")
+    axes[0].set_title("(a) mean path length")
+    d = exp.paired("nilrta", "lrta")
+    if d:
+        d.sort(key=lambda r: r["step"])
+        axes[1].plot([r["step"] for r in d], [r["mean"] for r in d], "o-", label="mean")
+        axes[1].plot([r["step"] for r in d], [r["m3s"] for r in d], "--", label="mean + 3 sigma")
+        axes[1].legend(fontsize=8)
+        axes[1].set_xlabel("step dpsi (rad)")
+        axes[1].set_ylabel("NILRTA* - LRTA* length (Rt)")
+    else:
+        no_data(axes[1], "(b) needs paired runs of nilrta and lrta")
+    axes[1].set_title("(b) NILRTA* - LRTA*")
+    caption = ("Thesis Fig. 4.6: (a) mean path length and 99.7 % bound vs step for "
+               f"{fmt_list(drawn) or 'no planner'}; (b) mean and mean + 3 sigma of the paired "
+               "difference NILRTA* - LRTA* (thesis: mean rises 1.12 Rt over 0.177-0.706 rad, "
+               "0.353 Rt over 0.177-0.412 rad)." + missing_note(exp.missing(wanted)) + " "
+               + exp.describe(labels=drawn, rows=[r for l in drawn for r in exp.rows(label=l)]))
+    return fig, caption
+
+
+def fig4_7(exps):
+    exp = exps["step-size"]
+    label = preferred(exp, ["lrta"])
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fits = [f for f in exp.fit() if f["label"] == label] if label else []
+    if not fits:
+        no_data(ax, "No fit: needs mean lengths at two or more steps in 0.177-0.412 rad")
+        return fig, ("Thesis Fig. 4.7: fit f(x) = a x^2 + b. No data."
+                     + missing_note(exp.missing(["lrta"])) + " " + exp.describe())
+    f = fits[0]
+    s = sorted([r for r in exp.stats() if r["label"] == label and r["step"] <= 0.4121],
+               key=lambda r: r["step"])
+    ax.plot([r["step"] for r in s], [r["mean"] for r in s], "o", label=f"{label} mean length")
+    xs = np.linspace(0, max(r["step"] for r in s), 100)
+    ax.plot(xs, f["a"] * xs ** 2 + f["b"], "-", label=f"{f['a']:.3f} x^2 + {f['b']:.3f}")
+    ax.set_xlabel("step dpsi (rad)")
+    ax.set_ylabel("mean path length (Rt)")
+    ax.set_title(f"Fig. 4.7: zero-step estimate {f['b']:.3f} Rt, gap {f['gap']:.2f} %")
+    ax.legend(fontsize=8)
+    caption = (f"Thesis Fig. 4.7: least-squares f(x) = a x^2 + b (Ceres) of {label}'s mean length "
+               f"over steps 0.177-0.412 rad: a = {f['a']:.4f}, b = {f['b']:.4f} Rt; the mean at "
+               f"{f['min_step']:.3f} rad is {f['gap']:.2f} % above b (thesis: 1.8 % at 0.177 rad)."
+               + missing_note(exp.missing(["lrta"])) + " "
+               + exp.describe(labels=[label], rows=exp.rows(label=label)))
+    return fig, caption
+
+
+def fig4_8(exps):
+    exp = exps["step-size"]
+    wanted = ["lrta", "nilrta"]
+    labels = tree_labels(exp, wanted)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    drawn = series_vs_step(axes[0], exp, labels, "wall_s", "running time (s)")
+    series_vs_step(axes[1], exp, labels, "time_to_best_s", "time to best path (s)", bound=False)
+    for ax in axes:
+        set_log_if_positive(ax)
+    axes[0].set_title("(a) total running time")
+    axes[1].set_title("(b) time at which the best path was found")
+    caption = ("Thesis Fig. 4.8: mean running time with 99.7 % bound (a) and mean time to best "
+               f"(b) vs step, {fmt_list(drawn) or 'no planner'} (thesis at 0.177 rad: LRTA* 18 s, "
+               "NILRTA* 0.4 s)." + missing_note(exp.missing(wanted)) + " "
+               + exp.describe(labels=drawn, rows=[r for l in drawn for r in exp.rows(label=l)]))
+    return fig, caption
+
+
+def fig4_9(exps):
+    exp = exps["step-size"]
+    wanted = ["lrta", "nilrta"]
+    labels = tree_labels(exp, wanted)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    drawn = []
+    for i, label in enumerate(labels):
+        by_depth = {}
+        for r in exp.rows(label=label):
+            rt = json.loads(r["path_json"])["turn_radius"]
+            depth = int(round(r["length"] / (r["step_rad"] * rt)))  # steps along the path
+            by_depth.setdefault(depth, []).append(r["wall_s"])
+        if by_depth:
+            d = sorted(by_depth)
+            ax.plot(d, [np.mean(by_depth[k]) for k in d], "o-", ms=3, color=f"C{i}", label=label)
+            drawn.append(label)
+    ax.set_xlabel("tree depth (steps along the path)")
+    ax.set_ylabel("mean running time (s)")
+    if drawn:
+        set_log_if_positive(ax)
+        ax.legend(fontsize=8)
+    else:
+        no_data(ax, "No data.")
+    ax.set_title("Fig. 4.9: running time vs tree depth")
+    caption = ("Thesis Fig. 4.9: mean running time vs depth of the path tree (path length / step "
+               f"length, all steps pooled), {fmt_list(drawn) or 'no planner'} (thesis: LRTA* "
+               "under 0.5 s to depth ~20, NILRTA* to ~30)." + missing_note(exp.missing(wanted))
+               + " " + exp.describe(labels=drawn, rows=[r for l in drawn for r in exp.rows(label=l)]))
+    return fig, caption
+
+
+def fig4_10(exps):
+    exp = exps["run-limit"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    pts = []
+    for label in exp.labels():
+        rows = exp.rows(label=label)
+        limit = json.loads(rows[0]["options"]).get("run_limit") if rows else None
+        if limit is None:
+            continue
+        pts.append((int(limit), label))
+    pts.sort()
+    if pts:
+        t = {s["label"]: s for s in exp.stats("wall_s")}
+        l = {s["label"]: s for s in exp.stats("length_rt")}
+        x = [p[0] for p in pts]
+        axes[0].semilogx(x, [t[p[1]]["mean"] for p in pts], "o-")
+        axes[1].semilogx(x, [l[p[1]]["mean"] for p in pts], "o-")
+        for ax, y in zip(axes, ["mean running time (s)", "mean path length (Rt)"]):
+            ax.set_xlabel("run limit (trials without improvement)")
+            ax.set_ylabel(y)
+    else:
+        for ax in axes:
+            no_data(ax, "No data: nilrta is not registered yet.")
+    axes[0].set_title("(a) running time")
+    axes[1].set_title("(b) path length")
+    caption = ("Thesis Fig. 4.10: NILRTA* running time (a) and path length (b) vs run limit at "
+               "0.177 rad (thesis: 0.045 s at 1,000; length improves 0.265 Rt, 5.8 %, over the "
+               "range)." + missing_note(exp.missing()) + " " + exp.describe())
+    return fig, caption
+
+
+def fig4_11(exps):
+    exp = exps["step-size"]
+    wanted = ["lrta", "nilrta-100"]
+    labels = tree_labels(exp, wanted)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    drawn = series_vs_step(axes[0], exp, labels, "wall_s", "running time (s)")
+    series_vs_step(axes[1], exp, labels, "length_rt", "path length (Rt)")
+    set_log_if_positive(axes[0])
+    axes[0].set_title("(a) running time")
+    axes[1].set_title("(b) path length")
+    caption = ("Thesis Fig. 4.11: NILRTA* with run limit 100 against LRTA* over steps, running "
+               f"time (a) and length (b), {fmt_list(drawn) or 'no planner'} (thesis: lengths "
+               "0.235 Rt above LRTA*)." + missing_note(exp.missing(wanted)) + " "
+               + exp.describe(labels=drawn, rows=[r for l in drawn for r in exp.rows(label=l)]))
+    return fig, caption
+
+
+SIX = ["potential-single", "potential-multi", "branch-single", "branch-multi", "lrta", "nilrta"]
+
+
+def bars(ax, exp, metric, ylabel, log=False):
+    stats = {s["label"]: s for s in exp.stats(metric)}
+    labels = [l for l in exp.labels() if l in stats]
+    x = np.arange(len(labels))
+    if not labels:
+        no_data(ax, "No data.")
+        return labels
+    ax.bar(x, [stats[l]["mean"] for l in labels], color="C0", label="mean")
+    ax.plot(x, [stats[l]["bound"] for l in labels], "v", color="C3", label="99.7 % bound")
+    ax.set_xticks(x)
+    ax.set_xticklabels(labels, rotation=20, fontsize=8)
+    ax.set_ylabel(ylabel)
+    if log:
+        set_log_if_positive(ax)
+    ax.legend(fontsize=8)
+    return labels
+
+
+def fig4_12(exps):
+    exp = exps["comparison"]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    drawn = bars(ax, exp, "wall_s", "running time (s)", log=True)
+    ax.set_title("Fig. 4.12: running time, step 0.177 rad")
+    stats = {s["label"]: s for s in exp.stats("wall_s")}
+    numbers = "; ".join(f"{l} mean {stats[l]['mean']:.4g} s, bound {stats[l]['bound']:.4g} s"
+                        for l in drawn)
+    caption = ("Thesis Fig. 4.12: mean running time and 99.7 % bound of the six planners at "
+               f"0.177 rad ({numbers}; thesis: potential fields < 1 ms, LRTA* 17.5 s, NILRTA* "
+               "0.39 s with bound 1.6 s)." + missing_note(exp.missing(SIX)) + " " + exp.describe())
+    return fig, caption
+
+
+def fig4_13(exps):
+    exp = exps["comparison"]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    drawn = bars(ax, exp, "length_rt", "path length (Rt)")
+    ax.set_title("Fig. 4.13: path length, step 0.177 rad")
+    stats = {s["label"]: s for s in exp.stats("length_rt")}
+    numbers = "; ".join(f"{l} mean {stats[l]['mean']:.3f} Rt" for l in drawn)
+    caption = ("Thesis Fig. 4.13: mean path length and 99.7 % bound of the six planners at "
+               f"0.177 rad ({numbers}; thesis: LRTA* 4.53, NILRTA* 4.66, potential-single 6.67, "
+               "branch-single 5.34, branch-multi 5.00 Rt)." + missing_note(exp.missing(SIX))
+               + " " + exp.describe())
+    return fig, caption
+
+
+def vs_targets(ax, exp, metric, ylabel, log=False):
+    stats = exp.stats(metric)
+    drawn = []
+    for i, label in enumerate(exp.labels()):
+        s = sorted([r for r in stats if r["label"] == label], key=lambda r: r["targets"])
+        if not s:
+            continue
+        x = [r["targets"] for r in s]
+        ax.plot(x, [r["mean"] for r in s], "o-", color=f"C{i}", label=f"{label} mean")
+        ax.plot(x, [r["bound"] for r in s], "--", color=f"C{i}", lw=0.8)
+        drawn.append(label)
+    ax.set_xlabel("number of targets")
+    ax.set_ylabel(ylabel)
+    if drawn:
+        if log:
+            set_log_if_positive(ax)
+        ax.legend(fontsize=7, title="dashed: 99.7 % bound", title_fontsize=7)
+    else:
+        no_data(ax, "No data.")
+    return drawn
+
+
+def fig4_14(exps):
+    exp = exps["target-count"]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    vs_targets(ax, exp, "wall_s", "running time (s)", log=True)
+    ax.set_title("Fig. 4.14: running time vs number of targets, step 0.235 rad")
+    caption = ("Thesis Fig. 4.14: mean running time (solid) and 99.7 % bound (dashed) vs number "
+               "of targets, 1-8, at 0.235 rad (thesis: LRTA* bound ~15 s and NILRTA* ~1.75 s at "
+               "8 targets)." + missing_note(exp.missing(SIX)) + " " + exp.describe())
+    return fig, caption
+
+
+def fig4_15(exps):
+    exp = exps["target-count"]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    vs_targets(ax, exp, "length_rt", "path length (Rt)")
+    ax.set_title("Fig. 4.15: path length vs number of targets, step 0.235 rad")
+    caption = ("Thesis Fig. 4.15: mean path length (solid) and 99.7 % bound (dashed) vs number "
+               "of targets, 1-8, at 0.235 rad." + missing_note(exp.missing(SIX)) + " "
+               + exp.describe())
+    return fig, caption
+
+
+def fig4_16(exps):
+    exp = exps["target-count"]
+    label = preferred(exp, ["lrta"])
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    rows = exp.rows(label=label, targets=8) if label else []
+    if not rows:
+        no_data(ax, "No 8-target data.")
+        return fig, ("Thesis Fig. 4.16: an 8-target path. No data." + missing_note(exp.missing(["lrta"]))
+                     + " " + exp.describe())
+    row = sorted(rows, key=lambda r: r["length_rt"])[len(rows) // 2]  # the median path
+    scenario, _ = draw_plan(ax, row, label=label)
+    draw_scenario(ax, scenario)
+    ax.legend(fontsize=8)
+    ax.set_title(f"Fig. 4.16: {label}, 8 targets, {row['length_rt']:.2f} Rt")
+    caption = (f"Thesis Fig. 4.16: path for eight targets by {label} (thesis: LRTA*), the median-"
+               f"length one of the set, scenario {row['scenario_id']}, step {row['step_rad']:.3f} "
+               "rad." + missing_note(exp.missing(["lrta"])) + " "
+               + exp.describe(labels=[label], rows=rows))
+    return fig, caption
+
+
+def validation_figure(exps, number, source, title):
+    exp = exps["validation"]
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    rows = [r for r in exp.rows() if r["scenario_id"].startswith(source + ":")]
+    by_label = {}
+    for r in rows:
+        by_label.setdefault(r["label"], {})[r["scenario_hash"]] = r
+    wanted = ["lrta", "dubins-global"]
+    if not rows:
+        no_data(ax, "No data: needs lrta and dubins-global (not registered yet).")
+        return fig, (f"Thesis Fig. {number}: {title}. Not drawn." + missing_note(exp.missing(wanted))
+                     + " " + exp.describe())
+    first = rows[0]["scenario_hash"]
+    for i, (label, rs) in enumerate(by_label.items()):
+        if first in rs:
+            scenario, _ = draw_plan(ax, rs[first], color=f"C{i}",
+                                    label=f"{label} {rs[first]['length_rt']:.3f} Rt")
+    draw_scenario(ax, scenario)
+    ax.legend(fontsize=8)
+    summary = ""
+    if "lrta" in by_label and "dubins-global" in by_label:
+        common = sorted(set(by_label["lrta"]) & set(by_label["dubins-global"]))
+        d = [by_label["lrta"][h]["length_rt"] - by_label["dubins-global"][h]["length_rt"]
+             for h in common]
+        pct = [100 * (1 - by_label["lrta"][h]["length"] / by_label["dubins-global"][h]["length"])
+               for h in common if by_label["dubins-global"][h]["length"] > 0]
+        summary = (f" Over {len(common)} scenarios LRTA* - global: mean {np.mean(d):.3f} Rt, "
+                   f"LRTA* shorter by {np.mean(pct):.1f} % on average.")
+    ax.set_title(f"Fig. {number}: {source} sensor")
+    caption = (f"Thesis Fig. {number}: {title}.{summary}" + missing_note(exp.missing(wanted)) + " "
+               + exp.describe(rows=rows))
+    return fig, caption
+
+
+def landscape_placeholder(number, title):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    no_data(ax, "Not drawn: `sensepath landscape` needs the dubins/ and linkage/\n"
+                "parameterizations, which are not merged yet.")
+    return fig, (f"Thesis Fig. {number}: {title}. Not drawn: the landscape verb needs the dubins "
+                 "and linkage components (issue 6 item 5), not merged yet. Missing: "
+                 "dubins-global, linkage-global.")
+
+
+def all_figures(exps):
+    p = exps["paths"]
+    return {
+        "fig2_6": lambda: landscape_placeholder("2.6", "path length vs heading into the first target"),
+        "fig2_9": lambda: landscape_placeholder("2.9", "path-length surfaces for two-target tours"),
+        "fig3_11": lambda: path_figure(p, "3.11", "potential-single", "single-source potential field path"),
+        "fig3_13": lambda: path_figure(p, "3.13", "potential-multi", "multi-source potential field path"),
+        "fig3_14": lambda: path_figure(p, "3.14", "branch-single", "single-source potential field with branching"),
+        "fig3_15": lambda: path_figure(p, "3.15", "branch-multi", "multi-source potential field with branching"),
+        "fig3_16": lambda: path_figure(p, "3.16", "lrta", "LRTA* path", pick=0),
+        "fig3_17": lambda: path_figure(p, "3.17", "lrta", "LRTA* path", pick=1),
+        "fig3_19": lambda: path_figure(p, "3.19", "lrta", "LRTA* path", pick=2),
+        "fig3_20": lambda: path_figure(p, "3.20", "nilrta", "NILRTA* path"),
+        "fig4_1": lambda: fig4_1(exps),
+        "fig4_2": lambda: fig4_2(exps),
+        "fig4_3": lambda: fig4_3(exps),
+        "fig4_4": lambda: validation_figure(exps, "4.4", "narrow", "LRTA* with the footprint narrowed to 0.21 x 0.029 Rt against the constrained-end global search (thesis: 0.049 Rt apart)"),
+        "fig4_5": lambda: validation_figure(exps, "4.5", "full", "LRTA* with the full footprint against the constrained-end global search (thesis: 33 % shorter)"),
+        "fig4_6": lambda: fig4_6(exps),
+        "fig4_7": lambda: fig4_7(exps),
+        "fig4_8": lambda: fig4_8(exps),
+        "fig4_9": lambda: fig4_9(exps),
+        "fig4_10": lambda: fig4_10(exps),
+        "fig4_11": lambda: fig4_11(exps),
+        "fig4_12": lambda: fig4_12(exps),
+        "fig4_13": lambda: fig4_13(exps),
+        "fig4_14": lambda: fig4_14(exps),
+        "fig4_15": lambda: fig4_15(exps),
+        "fig4_16": lambda: fig4_16(exps),
+    }

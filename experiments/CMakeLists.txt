@@ -3,15 +3,13 @@ find_package(SQLite3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-# Code version recorded with every experiment run: `git describe` at configure time.
-execute_process(COMMAND git describe --always --dirty
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SENSEPATH_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _sensepath_git_rc)
-if(NOT _sensepath_git_rc EQUAL 0 OR SENSEPATH_GIT_DESCRIBE STREQUAL "")
-  set(SENSEPATH_GIT_DESCRIBE "unknown")
-endif()
-configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sensepath_version.h @ONLY)
+# Code version recorded with every experiment run: `git describe` at build time.
+set(SENSEPATH_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/sensepath_version.h)
+add_custom_target(sensepath_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DOUT=${SENSEPATH_VERSION_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${SENSEPATH_VERSION_HEADER}
+  COMMENT "sensepath code version")
 
 sensepath_add_library(experiments
   SOURCES src/builtin.cc src/svg.cc src/generate.cc src/config.cc src/results_db.cc
@@ -19,6 +17,7 @@ sensepath_add_library(experiments
   PUBLIC_DEPS sensepath::core sensepath::discrete sensepath::dubins sensepath::linkage
   PRIVATE_DEPS SQLite::SQLite3 Ceres::ceres yaml-cpp Threads::Threads)
 target_include_directories(sensepath_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(sensepath_experiments sensepath_version)
 
 add_executable(sensepath
   src/cli/main.cc src/cli/plan_flags.cc src/cli/plan.cc src/cli/verify.cc src/cli/planners.cc

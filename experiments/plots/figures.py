@@ -634,9 +634,9 @@ def fig4_16(exps):
 
 
 def validation_figure(exps, number, source, title):
-    exp = exps["validation"]
+    exp = exps["validation-" + source]
     fig, ax = plt.subplots(figsize=(6, 5.5))
-    rows = [r for r in exp.rows() if r["scenario_id"].startswith(source + ":")]
+    rows = exp.rows()
     by_label = {}
     for r in rows:
         by_label.setdefault(r["label"], {})[r["scenario_hash"]] = r

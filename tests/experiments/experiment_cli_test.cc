@@ -124,6 +124,27 @@ steps_rad: [0.235, 0.353]
 time_limit_s: 60
 )";
 
+TEST_F(ExperimentCli, EveryShippedConfigIsValid) {
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(source_ + "/experiments/configs")) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".yaml" && ext != ".json") continue;
+    const RunResult r = Sensepath("experiment '" + e.path().string() + "' --dry-run");
+    EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
+    EXPECT_TRUE(json::accept(r.out)) << r.out;
+    ++n;
+  }
+  EXPECT_GE(n, 14);
+}
+
+TEST_F(ExperimentCli, EveryExperimentVerbHasHelp) {
+  for (const char* verb : {"generate", "experiment", "merge", "report"}) {
+    const RunResult r = Sensepath(std::string(verb) + " --help");
+    EXPECT_EQ(r.code, 0) << verb;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb << r.out;
+  }
+}
+
 TEST_F(ExperimentCli, BadConfigsGiveOneLineNamingTheField) {
   Write("unknown.yaml", "scenarios: {generate: {targets: 3, count: 2}}\nplanners: [warp-drive]\n");
   ExpectOneLineError("experiment unknown.yaml", "planners[0].name: unknown planner 'warp-drive'");

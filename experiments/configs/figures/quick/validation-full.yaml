@@ -1,0 +1,14 @@
+# QUICK=1 variant of ../validation-full.yaml: fewer scenarios and steps, 1 s per run, same planners.
+# Validation of the LRTA* tree search (thesis §4.2, Figs. 4.4-4.5) over a seeded set, not one
+# example: with the footprint narrowed to 0.21 Rt x 0.029 Rt (357 x 49.3 ft) LRTA* should
+# match the brute-force constrained-end global search (thesis: 0.049 Rt apart); with the full
+# footprint it should beat it (thesis: 33 % shorter on its example).
+# This config: the full footprint; validation-narrow.yaml: the narrowed one.
+name: validation-full
+scenarios:
+  generate: {targets: 3, count: 4, seed: 42}
+planners:
+  - {name: lrta, optional: true}
+  - {name: dubins-global, optional: true}
+steps_rad: [0.177]
+time_limit_s: 1

@@ -1,0 +1,17 @@
+# Validation of the LRTA* tree search (thesis §4.2, Figs. 4.4-4.5) over a seeded set, not one
+# example: with the footprint narrowed to 0.21 Rt x 0.029 Rt (357 x 49.3 ft) LRTA* should
+# match the brute-force constrained-end global search (thesis: 0.049 Rt apart); with the full
+# footprint it should beat it (thesis: 33 % shorter on its example).
+# This config: the narrowed footprint; validation-full.yaml: the full one.
+name: validation-narrow
+scenarios:
+  generate:
+    targets: 3
+    count: 20
+    seed: 42
+    sensor: {type: rectangle, along_track: 357, cross_track: 49.3}
+planners:
+  - {name: lrta, optional: true}
+  - {name: dubins-global, optional: true}
+steps_rad: [0.177]
+time_limit_s: 60

@@ -1,10 +1,12 @@
 #include "sensepath/experiments/runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 #include <mutex>
 #include <ostream>
 #include <set>

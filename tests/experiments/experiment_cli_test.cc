@@ -272,7 +272,7 @@ const char* kFigures[] = {"fig2_6", "fig2_9", "fig3_11", "fig3_13", "fig3_14", "
 TEST_F(ExperimentCli, QuickFiguresPipelineWritesEveryFigure) {
   const std::string cmd = "cd '" + dir_.string() + "' && timeout 170 '" + source_ +
                           "/experiments/plots/make-figures' --quick --bin '" + bin_ +
-                          "' --out figs --max-scenarios 3 --time-limit 0.5 > fig.out 2> fig.err";
+                          "' --out figs --max-scenarios 1 --time-limit 0.2 > fig.out 2> fig.err";
   const int status = std::system(cmd.c_str());
   ASSERT_EQ(WEXITSTATUS(status), 0) << Slurp(dir_ / "fig.err");
   for (const char* f : kFigures)

@@ -13,6 +13,6 @@ scenarios:
     sensor: {type: rectangle, along_track: 357, cross_track: 49.3}
 planners:
   - {name: lrta, optional: true}
-  - {name: dubins-global, optional: true}
+  - {name: dubins-global, optional: true, options: {resolution_deg: 1}}  # §4.2: one degree
 steps_rad: [0.177]
 time_limit_s: 1

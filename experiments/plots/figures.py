@@ -21,8 +21,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-PDF_BINS = 5000  # thesis §4.1.2
-
 
 class Experiment:
     """One config's database plus what the config asked for (`experiment --dry-run`)."""
@@ -94,6 +92,14 @@ class Experiment:
         return [{"step": float(r["step_rad"]), "targets": int(r["targets"]),
                  "n": int(r["pairs"]), "mean": float(r["mean_d_" + metric]),
                  "std": float(r["std"]), "m3s": float(r["mean+3sd"])} for r in rows]
+
+    def pdf(self, label, step, targets, metric="length_rt"):
+        """The 5,000-bin z-score pdf of one group, from `sensepath report --pdf` (§4.1.2)."""
+        rows = self._report("--metric", metric, "--pdf", label, "--pdf-step", repr(step),
+                            "--pdf-targets", str(targets))
+        return (np.array([float(r["z"]) for r in rows]),
+                np.array([float(r["density"]) for r in rows]),
+                np.array([float(r["cumulative"]) for r in rows]))
 
     def fit(self, metric="length_rt"):
         rows = self._report("--metric", metric, "--fit")
@@ -310,12 +316,11 @@ def fig4_3(exps):
     mu, sd = st["mean"], st["std"]
     if sd > 0:
         z = (x - mu) / sd
-        counts, edges = np.histogram(z, bins=PDF_BINS)
-        dz = edges[1] - edges[0]
-        p = counts / (len(x) * dz)  # P_i = f_i / (N dz_i), §4.1.2
-        cum = np.cumsum(p * dz)     # sum_{z_i <= a} P_i dz_i
+        targets = exp.rows(label=label, step=step)[0]["targets"]
+        zc, _, cum = exp.pdf(label, step, targets)  # P_i = f_i / (N dz_i), sum P_i dz_i
+        dz = zc[1] - zc[0] if len(zc) > 1 else 1.0
         a = (st["bound"] - mu) / sd
-        z0 = max(-mu / sd, edges[0])  # lower end of the interval: length 0
+        z0 = max(-mu / sd, zc[0] - dz / 2)  # lower end of the interval: length 0
         ax.hist(z, bins=min(40, max(5, len(x) // 5)), density=True, color="C0", alpha=0.6,
                 label="pdf (coarse bins, for display)")
         ax.axvspan(z0, a, color="C1", alpha=0.15, label="99.7 % region")
@@ -323,7 +328,7 @@ def fig4_3(exps):
         ax.set_xlabel("z = (length - mean) / sigma")
         ax.set_ylabel("P(z)")
         ax2 = ax.twinx()
-        ax2.step(edges[1:], cum, where="post", color="C3", lw=1.0,
+        ax2.step(zc + dz / 2, cum, where="post", color="C3", lw=1.0,
                  label="sum P_i dz_i, 5,000 bins")
         ax2.axhline(0.997, color="C3", lw=0.6, ls=":")
         ax2.set_ylim(0, 1.05)

@@ -200,6 +200,35 @@ Table PairedTable(const std::vector<PairedGroup>& groups, const std::string& met
   return t;
 }
 
+Table PdfTable(const std::vector<RunRow>& rows, const std::string& label, const std::string& metric,
+               double step_rad, int targets) {
+  CheckMetric(metric);
+  double step = step_rad;
+  int count = targets;
+  for (const RunRow& r : rows) {
+    if (r.label != label || !r.senses_all) continue;
+    if (step_rad <= 0 && (step <= 0 || r.step_rad < step)) step = r.step_rad;
+    if (targets <= 0 && (count <= 0 || r.targets < count)) count = r.targets;
+  }
+  std::vector<double> x;
+  for (const RunRow& r : rows)
+    if (r.label == label && r.senses_all && StepKey(r.step_rad) == StepKey(step) &&
+        r.targets == count)
+      x.push_back(MetricValue(r, metric));
+  if (x.empty())
+    throw InputError("--pdf: no usable runs of '" + label + "' at that step and target count");
+  const ZPdf pdf = ZScorePdf(x);
+  Table t;
+  t.header = {"z", "density", "cumulative", metric};
+  double cum = 0.0;
+  for (size_t i = 0; i < pdf.z.size(); ++i) {
+    cum += pdf.density[i] * pdf.dz;
+    t.rows.push_back({Fmt(pdf.z[i]), Fmt(pdf.density[i]), Fmt(cum),
+                      Fmt(pdf.mean + pdf.z[i] * pdf.stddev)});
+  }
+  return t;
+}
+
 std::vector<FitReport> FitReports(const std::vector<RunRow>& rows, const std::string& metric,
                                   double min_step, double max_step) {
   std::vector<FitReport> out;

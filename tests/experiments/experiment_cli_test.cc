@@ -225,9 +225,27 @@ TEST_F(ExperimentCli, SigkillLosesOnlyRunsInFlightAndResumeEqualsOneRun) {
   EXPECT_EQ(Stable(db), whole);
 }
 
+TEST_F(ExperimentCli, ProgressBarWithEtaOnATerminal) {
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  Write("s.yaml", kConfig);
+  // script(1) gives the command a pseudo-terminal, so stderr is a tty.
+  const int status = std::system(("cd '" + dir_.string() + "' && timeout 60 script -qec \"'" +
+                                  bin_ + "' experiment s.yaml --db tty.sqlite\" /dev/null > tty.txt")
+                                     .c_str());
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const std::string tty = Slurp(dir_ / "tty.txt");
+  EXPECT_NE(tty.find("\r["), std::string::npos) << tty;
+  EXPECT_NE(tty.find("ETA"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("48/48 100%"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("runs done"), std::string::npos) << tty;
+}
+
 TEST_F(ExperimentCli, ShardsMergeToOneRun) {
   Write("s.yaml", kConfig);
-  ASSERT_EQ(Sensepath("experiment s.yaml --db all.sqlite").code, 0);
+  ASSERT_EQ(Sensepath("experiment s.yaml --db all.sqlite --jobs 2").code, 0);
+  ASSERT_EQ(Sensepath("experiment s.yaml --db serial.sqlite --jobs 1").code, 0);
+  EXPECT_EQ(Stable((dir_ / "serial.sqlite").string()), Stable((dir_ / "all.sqlite").string()))
+      << "results do not depend on --jobs";
   for (int k = 1; k <= 3; ++k) {
     const RunResult r = Sensepath("experiment s.yaml --jobs 1 --shard " + std::to_string(k) +
                                   "/3 --db part" + std::to_string(k) + ".sqlite");
@@ -257,6 +275,12 @@ TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
   r = Sensepath("report --db r.sqlite --fit --fit-min 0.2 --fit-max 0.4");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("b (zero step)"), std::string::npos);
+  r = Sensepath("report --db r.sqlite --format csv --pdf along --pdf-step 0.353 --pdf-targets 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 5000);  // §4.1.2: 5,000 bins
+  EXPECT_EQ(r.out.rfind("z,density,cumulative,length_rt\n", 0), 0u);
+  EXPECT_NE(r.out.find(",1,"), std::string::npos) << "cumulative reaches 1";
+  ExpectOneLineError("report --db r.sqlite --pdf ghost", "--pdf");
   ExpectOneLineError("report --db r.sqlite --metric speed", "--metric");
   ExpectOneLineError("report --db none.sqlite", "none.sqlite");
   ExpectOneLineError("report --db r.sqlite --paired along,ghost", "ghost");

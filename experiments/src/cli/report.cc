@@ -11,7 +11,9 @@ namespace sensepath::cli {
 
 Command AddReportCommand(CLI::App& parent) {
   struct Args {
-    std::string db, format = "md", metric = "length_rt", paired;
+    std::string db, format = "md", metric = "length_rt", paired, pdf;
+    double pdf_step = 0.0;
+    int pdf_targets = 0;
     bool fit = false;
     double fit_min = 0.177, fit_max = 0.412;
   };
@@ -31,6 +33,11 @@ Command AddReportCommand(CLI::App& parent) {
   app->add_flag("--fit", a->fit,
                 "Fit f(x) = a x^2 + b to the mean over steps (§4.2.1, Fig. 4.7): b and the gap at "
                 "the smallest step, %");
+  app->add_option("--pdf", a->pdf,
+                  "LABEL: print the 5,000-bin z-score pdf of one group (z, density, cumulative; "
+                  "§4.1.2) instead of the table");
+  app->add_option("--pdf-step", a->pdf_step, "--pdf group's step, rad (default: the smallest)");
+  app->add_option("--pdf-targets", a->pdf_targets, "--pdf group's target count (default: the smallest)");
   app->add_option("--fit-min", a->fit_min, "Smallest step of the fit, rad")->capture_default_str();
   app->add_option("--fit-max", a->fit_max, "Largest step of the fit, rad")->capture_default_str();
   return {app, [a]() -> int {
@@ -42,7 +49,9 @@ Command AddReportCommand(CLI::App& parent) {
             experiments::ResultsDb db(a->db);
             const auto rows = db.Rows();
             experiments::Table table;
-            if (!a->paired.empty()) {
+            if (!a->pdf.empty()) {
+              table = experiments::PdfTable(rows, a->pdf, a->metric, a->pdf_step, a->pdf_targets);
+            } else if (!a->paired.empty()) {
               const size_t comma = a->paired.find(',');
               if (comma == std::string::npos || comma == 0 || comma + 1 == a->paired.size())
                 throw InputError("--paired: expected A,B (two planner labels)");

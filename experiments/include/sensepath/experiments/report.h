@@ -47,6 +47,12 @@ std::vector<PairedGroup> PairedSummaries(const std::vector<RunRow>& rows, const 
                                          const std::string& b, const std::string& metric);
 Table PairedTable(const std::vector<PairedGroup>& groups, const std::string& metric);
 
+/// The §4.1.2 pdf of one group (label, step, targets) as a table: z, density P_i, cumulative
+/// sum of P_i dz and the value in data units, one row per bin; then the bound. step <= 0 or
+/// targets <= 0 pick the group's smallest. Throws InputError naming --pdf if there is no data.
+Table PdfTable(const std::vector<RunRow>& rows, const std::string& label, const std::string& metric,
+               double step_rad, int targets);
+
 /// §4.2.1, Fig. 4.7: f(x) = a x^2 + b fitted to the mean of `metric` over the steps in
 /// [min_step, max_step], per label and target count.
 struct FitReport {

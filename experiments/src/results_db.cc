@@ -16,7 +16,7 @@ constexpr const char* kRunsSchema = R"(
 CREATE TABLE IF NOT EXISTS runs (
   run_key TEXT NOT NULL UNIQUE,
   experiment TEXT, scenario_id TEXT, scenario_hash TEXT, scenario_json TEXT,
-  planner TEXT, label TEXT, options TEXT, step_rad REAL, targets INTEGER, seed INTEGER,
+  planner TEXT, label TEXT, options TEXT, all_options TEXT, step_rad REAL, targets INTEGER, seed INTEGER,
   time_limit_s REAL, node_limit INTEGER,
   status TEXT, message TEXT, senses_all INTEGER, length REAL, length_rt REAL,
   wall_s REAL, time_to_best_s REAL, nodes_expanded INTEGER, peak_nodes INTEGER,
@@ -27,10 +27,11 @@ CREATE INDEX IF NOT EXISTS runs_group ON runs(label, step_rad, targets);
 
 constexpr const char* kColumns =
     "run_key, experiment, scenario_id, scenario_hash, scenario_json, planner, label, options, "
+    "all_options, "
     "step_rad, targets, seed, time_limit_s, node_limit, status, message, senses_all, length, "
     "length_rt, wall_s, time_to_best_s, nodes_expanded, peak_nodes, evaluations, iterations, "
     "path_json, code_version, hostname, cpu, finished_at";
-constexpr int kColumnCount = 29;
+constexpr int kColumnCount = 30;
 
 class Statement {
  public:
@@ -65,6 +66,7 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
     // WAL + synchronous=NORMAL: a commit survives the process being killed (not a power cut).
     Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
     Exec(kRunsSchema);
+    AddMissingColumns();
   } catch (const InputError& e) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -73,6 +75,26 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
 }
 
 ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+
+// A database written by an older sensepath lacks the newer columns: add them (empty), so old
+// results stay usable and can be merged with new ones.
+void ResultsDb::AddMissingColumns() {
+  std::set<std::string> have;
+  {
+    Statement s(db_, "PRAGMA table_info(runs)");
+    while (sqlite3_step(s.get()) == SQLITE_ROW) have.insert(Text(s.get(), 1));
+  }
+  std::string columns = kColumns;
+  size_t start = 0;
+  while (start < columns.size()) {
+    size_t end = columns.find(',', start);
+    if (end == std::string::npos) end = columns.size();
+    std::string name = columns.substr(start, end - start);
+    name.erase(0, name.find_first_not_of(' '));
+    if (!name.empty() && !have.count(name)) Exec("ALTER TABLE runs ADD COLUMN " + name);
+    start = end + 1;
+  }
+}
 
 void ResultsDb::Exec(const std::string& sql) const {
   char* err = nullptr;
@@ -106,7 +128,7 @@ bool ResultsDb::Insert(const RunRow& r) {
   auto real = [&](double v) { sqlite3_bind_double(st, ++i, v); };
   auto integer = [&](int64_t v) { sqlite3_bind_int64(st, ++i, v); };
   text(r.run_key); text(r.experiment); text(r.scenario_id); text(r.scenario_hash);
-  text(r.scenario_json); text(r.planner); text(r.label); text(r.options);
+  text(r.scenario_json); text(r.planner); text(r.label); text(r.options); text(r.all_options);
   real(r.step_rad); integer(r.targets); integer(r.seed); real(r.time_limit_s);
   integer(r.node_limit); text(r.status); text(r.message); integer(r.senses_all ? 1 : 0);
   real(r.length); real(r.length_rt); real(r.wall_s); real(r.time_to_best_s);
@@ -131,7 +153,7 @@ std::vector<RunRow> ResultsDb::Rows() const {
     auto integer = [&](int64_t& v) { v = sqlite3_column_int64(st, i++); };
     int64_t targets = 0, senses = 0;
     text(r.run_key); text(r.experiment); text(r.scenario_id); text(r.scenario_hash);
-    text(r.scenario_json); text(r.planner); text(r.label); text(r.options);
+    text(r.scenario_json); text(r.planner); text(r.label); text(r.options); text(r.all_options);
     real(r.step_rad); integer(targets); integer(r.seed); real(r.time_limit_s);
     integer(r.node_limit); text(r.status); text(r.message); integer(senses);
     real(r.length); real(r.length_rt); real(r.wall_s); real(r.time_to_best_s);
@@ -159,8 +181,25 @@ int64_t ResultsDb::MergeFrom(const std::string& path) {
   if (rc != SQLITE_DONE)
     throw InputError("merge: cannot open database '" + path + "': " + sqlite3_errmsg(db_));
   try {
-    Exec(std::string("BEGIN; INSERT OR IGNORE INTO main.runs (") + kColumns + ") SELECT " +
-         kColumns + " FROM src.runs ORDER BY rowid; COMMIT;");
+    // The columns both have (a database of an older sensepath may lack newer ones).
+    std::set<std::string> theirs;
+    {
+      Statement s(db_, "PRAGMA src.table_info(runs)");
+      while (sqlite3_step(s.get()) == SQLITE_ROW) theirs.insert(Text(s.get(), 1));
+    }
+    if (!theirs.count("run_key")) throw InputError("no table 'runs' with a run_key column");
+    std::string common;
+    const std::string all = kColumns;
+    for (size_t start = 0; start < all.size();) {
+      size_t end = all.find(',', start);
+      if (end == std::string::npos) end = all.size();
+      std::string name = all.substr(start, end - start);
+      name.erase(0, name.find_first_not_of(' '));
+      if (theirs.count(name)) common += (common.empty() ? "" : ", ") + name;
+      start = end + 1;
+    }
+    Exec("BEGIN; INSERT OR IGNORE INTO main.runs (" + common + ") SELECT " + common +
+         " FROM src.runs ORDER BY rowid; COMMIT;");
   } catch (const InputError& e) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     sqlite3_exec(db_, "DETACH DATABASE src", nullptr, nullptr, nullptr);

@@ -118,8 +118,16 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
         << "' is not registered; its runs are skipped\n";
 
   const std::string version = CodeVersion(), host = HostName(), cpu = CpuModel();
-  std::vector<std::string> options;
-  for (const PlannerSpec& p : c.planners) options.push_back(CanonicalOptions(p.options));
+  std::vector<std::string> options, all_options;
+  for (const PlannerSpec& p : c.planners) {
+    options.push_back(CanonicalOptions(p.options));
+    // Every option with its value: the planner's defaults overridden by the config's.
+    KeyValues all;
+    if (const auto* entry = registry.Find(p.name))
+      for (const OptionInfo& info : entry->describe()) all[info.key] = info.default_value;
+    for (const auto& [k, v] : p.options) all[k] = v;
+    all_options.push_back(CanonicalOptions(all));
+  }
 
   std::atomic<size_t> next{0};
   std::mutex mutex;  // guards db, summary, log, error
@@ -176,6 +184,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       row.planner = p.name;
       row.label = p.label;
       row.options = options[r.planner];
+      row.all_options = all_options[r.planner];
       row.step_rad = r.step_rad;
       row.targets = static_cast<int>(s.targets.size());
       row.seed = static_cast<int64_t>(r.seed);

@@ -1,5 +1,6 @@
 // Experiment configs, run keys, shards, the results database and the report tables.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 
@@ -206,11 +207,36 @@ TEST_F(Runner, ResumesAndShardsMergeToOneRun) {
 
   const RunRow r = full.Rows().front();
   EXPECT_FALSE(r.code_version.empty());
+  const json all = json::parse(r.all_options);
+  EXPECT_TRUE(all.contains("sensing")) << r.all_options;
+  EXPECT_TRUE(all.contains("max_steps")) << r.all_options;
   EXPECT_FALSE(r.hostname.empty());
   EXPECT_FALSE(r.cpu.empty());
   EXPECT_EQ(json::parse(r.path_json)["schema"], "sensepath.plan/1");
   EXPECT_EQ(json::parse(r.scenario_json)["targets"].size(), static_cast<size_t>(r.targets));
   EXPECT_NEAR(r.length_rt * 1700.0, r.length, 1e-6);
+}
+
+TEST_F(Runner, OlderDatabasesGainNewColumnsAndMerge) {
+  // A database written before the all_options column existed.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(Path("old.sqlite").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE runs (run_key TEXT NOT NULL UNIQUE, label TEXT, "
+                         "step_rad REAL, targets INTEGER, status TEXT, senses_all INTEGER, "
+                         "length_rt REAL);"
+                         "INSERT INTO runs VALUES ('k1', 'old', 0.2, 3, 'ok', 1, 4.5);",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  ResultsDb merged(Path("new.sqlite"));
+  EXPECT_EQ(merged.MergeFrom(Path("old.sqlite")), 1);
+  const auto rows = merged.Rows();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].label, "old");
+  EXPECT_DOUBLE_EQ(rows[0].length_rt, 4.5);
+  ResultsDb reopened(Path("old.sqlite"));  // gains the missing columns
+  EXPECT_EQ(reopened.Rows().size(), 1u);
 }
 
 TEST_F(Runner, ReportGroupsByPlannerStepAndTargets) {

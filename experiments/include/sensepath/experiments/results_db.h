@@ -26,7 +26,8 @@ struct RunRow {
   std::string scenario_json;
   std::string planner;
   std::string label;
-  std::string options;  ///< canonical JSON of the key=value options
+  std::string options;  ///< canonical JSON of the key=value options the config gave
+  std::string all_options;  ///< every option of the planner with its value (defaults filled in)
   double step_rad = 0.0;
   int targets = 0;
   int64_t seed = 0;
@@ -70,6 +71,7 @@ class ResultsDb {
 
  private:
   void Exec(const std::string& sql) const;
+  void AddMissingColumns();
   sqlite3* db_ = nullptr;
   std::string path_;
 };

@@ -16,6 +16,7 @@ sensepath_add_test(discrete_test
 
 sensepath_add_test(experiments_test
   SOURCES experiments/registry_test.cc experiments/svg_test.cc experiments/landscape_test.cc
+          experiments/stats_test.cc experiments/runner_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
 # OMPL is the Dubins oracle. Only libompl itself is linked (OMPL_LIBRARIES also lists Boost
@@ -36,3 +37,10 @@ add_dependencies(cli_test sensepath)
 sensepath_add_test(linkage_test
   SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc
   LIBS sensepath::linkage sensepath_test_support)
+
+# End-to-end tests of the experiment verbs and the quick figure pipeline.
+sensepath_add_test(experiments_cli_test
+  SOURCES experiments/experiment_cli_test.cc
+  LIBS sensepath::experiments sensepath_test_support)
+add_dependencies(experiments_cli_test sensepath)
+target_compile_definitions(experiments_cli_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

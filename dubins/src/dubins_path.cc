@@ -21,7 +21,7 @@ inline double Floor(double x) {
   // Truncation is one instruction on every x86-64; std::floor is a call without SSE4.1.
   if (!(std::abs(x) < 1e15)) return std::floor(x);
   const double k = static_cast<double>(static_cast<int64_t>(x));
-  return k > x ? k - 1.0 : k;
+  return k - static_cast<double>(k > x);  // branch-free: the sign of x is unpredictable
 }
 
 inline double Mod2Pi(double a) {
@@ -37,13 +37,13 @@ inline double Cross(double ax, double ay, double bx, double by) { return ax * by
 // m in [0, 2*pi). Then a turn-straight-turn of the same turn sense turns m in total; otherwise
 // it turns m + 2*pi. On the boundary (within kArcSlack) the answer is "inside", the smaller.
 inline bool InCcwArc(double ux, double uy, double wx, double wy, double vx, double vy, double m) {
+  // Bitwise, not short-circuit: these outcomes are unpredictable and a branch would mispredict.
   const bool after_u = Cross(ux, uy, vx, vy) >= -kArcSlack;
   const bool before_w = Cross(vx, vy, wx, wy) >= -kArcSlack;
-  if (m <= kPi) {
-    // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
-    return after_u && before_w && vx * (ux + wx) + vy * (uy + wy) >= -kArcSlack;
-  }
-  return after_u || before_w;
+  // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
+  const bool ahead = vx * (ux + wx) + vy * (uy + wy) >= -kArcSlack;
+  const bool small = m <= kPi;
+  return (small & after_u & before_w & ahead) | ((!small) & (after_u | before_w));
 }
 
 // The geometry shared by every word, in units of rho, in the world frame (the thesis's
@@ -101,15 +101,14 @@ inline void HalfAngle(double zc, double zs, double norm, double& hx, double& hy)
   }
 }
 
-// A lower bound on the angle of z = (zc, zs) in [0, 2*pi) (snapped as Mod2Pi), |z| = norm, with
-// no inverse trigonometry: acos(x) >= (pi/2)(1 - x) on [0, 1] (concave, above its chord) and
-// acos(x) >= pi/2 - x on [-1, 0] (convex, above its tangent); an angle past pi is at least pi.
-inline double AngleLowerBound(double zc, double zs, double norm, double inv_norm) {
-  const double x = zc * inv_norm;
-  if (zs >= -kLoopSnap * norm) {
-    return x >= 0.0 ? 0.5 * kPi * (1.0 - x) : 0.5 * kPi - x;
-  }
-  return kPi;
+// A lower bound on the angle of z = (zc, zs) in [0, 2*pi) (snapped as Mod2Pi), times |z| = norm,
+// with no inverse trigonometry and no division: for x = zc / norm, acos(x) >= (pi/2)(1 - x) on
+// [0, 1] (concave, above its chord) and acos(x) >= pi/2 - x on [-1, 0] (convex, above its
+// tangent); an angle past pi is at least pi.
+inline double ScaledAngleLowerBound(double zc, double zs, double norm) {
+  const double chord = 0.5 * kPi * (norm - zc), tangent = 0.5 * kPi * norm - zc;
+  const double upper = zc >= 0.0 ? chord : tangent;
+  return zs >= -kLoopSnap * norm ? upper : kPi * norm;
 }
 
 // t + q for a mixed CSC word with straight direction e (|e| = norm): t is the angle from a to e
@@ -205,16 +204,22 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
 // A mixed CSC word (LSR or RSL) before its one atan2: the straight p, the direction e of the
 // straight and the two vectors whose angles are the turns, and a lower bound on its length.
 struct Mixed {
+  bool candidate = false;
   double p = 0.0, norm = 0.0;
   double tc = 0.0, ts = 0.0, qc = 0.0, qs = 0.0;
-  double bound = kInf;
   double Length() const { return p + TurnSum(tc, ts, qc, qs, norm); }
+  /// The cheap bounds say the word may still beat `best`.
+  bool MayBeat(double best, double min_turn) const {
+    const double room = best - p;
+    return candidate & (room > min_turn) &
+           (ScaledAngleLowerBound(tc, ts, norm) + ScaledAngleLowerBound(qc, qs, norm) < room * norm);
+  }
 };
 
 // LSR: V = e (p - 2i); t from the start heading to e, q from the goal heading to e (both turns
 // measured toward e). RSL: V = e (p + 2i); the turns measured from e. `min_turn` is a lower
 // bound on t + q from the heading change alone (t - q is the heading change).
-inline Mixed MakeMixed(const Frame& f, bool lsr, double min_turn) {
+inline Mixed MakeMixed(const Frame& f, bool lsr, double min_turn, double best) {
   Mixed m;
   double vx, vy;
   if (lsr) {
@@ -223,7 +228,10 @@ inline Mixed MakeMixed(const Frame& f, bool lsr, double min_turn) {
     CentresRL(f, vx, vy);
   }
   const double l2 = vx * vx + vy * vy;
-  if (l2 < 4.0) return m;
+  // Infeasible, or p + min_turn >= best already (tested on squares, before the square root).
+  const double slack = best - min_turn;
+  if (l2 < 4.0 || slack <= 0.0 || l2 - 4.0 >= slack * slack) return m;
+  m.candidate = true;
   m.p = std::sqrt(l2 - 4.0);
   m.norm = l2;  // |e| = |V| |p +- 2i| = |V|^2
   double ex, ey;
@@ -242,9 +250,6 @@ inline Mixed MakeMixed(const Frame& f, bool lsr, double min_turn) {
     m.qc = f.c1 * ex + f.s1 * ey;
     m.qs = Cross(ex, ey, f.c1, f.s1);
   }
-  const double inv = 1.0 / l2;
-  m.bound = m.p + std::max(min_turn, AngleLowerBound(m.tc, m.ts, l2, inv) +
-                                         AngleLowerBound(m.qc, m.qs, l2, inv));
   return m;
 }
 
@@ -256,6 +261,26 @@ inline double CccBound(double l, double turn) {
   const double p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
   const double a = Mod2Pi(turn + p_lo);
   return p_lo + (a + (p_hi - p_lo) < kTwoPi ? a : 0.0);
+}
+
+// For a CCC word, whether its first arc t is at most `turn` (then t + q = turn, else
+// turn + 2*pi), without the atan2 of t. With V the vector between the end circles (length l),
+// cos(mu) = x = 1 - l^2/8 the middle circle's angle and p = 2*pi - mu: RLR's t is the angle of
+// (u / V) e(p/2), LRL's of (V / u) e(p/2); e(p/2) = (-cos(mu/2), sin(mu/2)) with
+// sin(mu/2) = l/4, and `turn` is the angle of (u / w) e(p) (RLR) or (w / u) e(p) (LRL),
+// e(p) = (x, -sin(mu)). Both vectors come from products, the comparison is an arc test.
+inline bool CccFirstArcWithin(double vx, double vy, double c0, double s0, double c1, double s1,
+                              double l, double x, double turn, bool rlr) {
+  const double sh = 0.25 * l, ch = std::sqrt(std::max(0.0, 1.0 - sh * sh));
+  const double sm = 2.0 * sh * ch;
+  // z0 = u / V (RLR) or V / u (LRL); a0 = u / w (RLR) or w / u (LRL).
+  const double z0x = vx * c0 + vy * s0;
+  const double z0y = rlr ? Cross(vx, vy, c0, s0) : Cross(c0, s0, vx, vy);
+  const double a0x = c0 * c1 + s0 * s1;
+  const double a0y = rlr ? Cross(c1, s1, c0, s0) : Cross(c0, s0, c1, s1);
+  const double zx = -z0x * ch - z0y * sh, zy = z0y * -ch + z0x * sh;  // z0 * (-ch, sh)
+  const double ax = a0x * x + a0y * sm, ay = a0y * x - a0x * sm;      // a0 * (x, -sm)
+  return InCcwArc(1.0, 0.0, ax, ay, zx, zy, turn);
 }
 
 // The fast kernel: the shortest normalised length and its word. Words are bounded from below
@@ -273,42 +298,41 @@ inline double Shortest(const Frame& f, Word* best_word) {
   const double ll2 = llx * llx + lly * lly, rr2 = rrx * rrx + rry * rry;
   const double ll = std::sqrt(ll2), rr = std::sqrt(rr2);
   {
-    const double lsl =
-        ll + m_left + (InCcwArc(f.c0, f.s0, f.c1, f.s1, llx, lly, m_left) ? 0.0 : kTwoPi);
-    const double rsr =
-        rr + m_right + (InCcwArc(f.c1, f.s1, f.c0, f.s0, rrx, rry, m_right) ? 0.0 : kTwoPi);
-    if (rsr < lsl) {
-      best = rsr;
-      word = Word::kRSR;
-    } else {
-      best = lsl;
-      word = Word::kLSL;
-    }
+    const double lsl = ll + m_left +
+                       kTwoPi * static_cast<double>(!InCcwArc(f.c0, f.s0, f.c1, f.s1, llx, lly, m_left));
+    const double rsr = rr + m_right +
+                       kTwoPi * static_cast<double>(!InCcwArc(f.c1, f.s1, f.c0, f.s0, rrx, rry, m_right));
+    best = rsr < lsl ? rsr : lsl;
+    word = rsr < lsl ? Word::kRSR : Word::kLSL;
   }
-  // Mixed CSC, the one with the smaller bound first.
+  // Mixed CSC: each only if its bounds leave room.
   const double min_turn = std::min(m_left, m_right);
-  const Mixed lsr = MakeMixed(f, true, min_turn);
-  const Mixed rsl = MakeMixed(f, false, min_turn);
-  const bool lsr_first = lsr.bound <= rsl.bound;
-  for (int i = 0; i < 2; ++i) {
-    const bool is_lsr = (i == 0) == lsr_first;
-    const Mixed& m = is_lsr ? lsr : rsl;
-    if (m.bound >= best) continue;
-    const double len = m.Length();
+  const Mixed lsr = MakeMixed(f, true, min_turn, best);
+  if (lsr.MayBeat(best, min_turn)) {
+    const double len = lsr.Length();
     if (len < best) {
       best = len;
-      word = is_lsr ? Word::kLSR : Word::kRSL;
+      word = Word::kLSR;
+    }
+  }
+  const Mixed rsl = MakeMixed(f, false, min_turn, best);
+  if (rsl.MayBeat(best, min_turn)) {
+    const double len = rsl.Length();
+    if (len < best) {
+      best = len;
+      word = Word::kRSL;
     }
   }
   // CCC: only when the end circles are within 4 rho (centre distance L). The middle arc is
   // p = 2*pi - 2 asin(L/4), and y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3 on [0, 1] bounds it
   // without the inverse trigonometry; the end arcs turn at least the heading change left over.
   if (rr2 <= 16.0 && CccBound(rr, f.h0 - f.h1) < best) {
-    const double p = kTwoPi - std::acos(std::max(-1.0, 1.0 - rr2 / 8.0));
-    if (p + Mod2Pi(f.h0 - f.h1 + p) < best) {
-      const double t =
-          Mod2Pi(std::atan2(Cross(rrx, rry, f.c0, f.s0), rrx * f.c0 + rry * f.s0) + 0.5 * p);
-      const double len = p + t + Mod2Pi(f.h0 - f.h1 - t + p);
+    const double x = std::max(-1.0, 1.0 - rr2 / 8.0);
+    const double p = kTwoPi - std::acos(x);
+    const double turn = Mod2Pi(f.h0 - f.h1 + p);  // t + q, or t + q - 2*pi
+    if (p + turn < best) {
+      const double len = p + turn + (CccFirstArcWithin(rrx, rry, f.c0, f.s0, f.c1, f.s1, rr, x,
+                                                       turn, true) ? 0.0 : kTwoPi);
       if (len < best) {
         best = len;
         word = Word::kRLR;
@@ -316,11 +340,12 @@ inline double Shortest(const Frame& f, Word* best_word) {
     }
   }
   if (ll2 <= 16.0 && CccBound(ll, f.h1 - f.h0) < best) {
-    const double p = kTwoPi - std::acos(std::max(-1.0, 1.0 - ll2 / 8.0));
-    if (p + Mod2Pi(f.h1 - f.h0 + p) < best) {
-      const double t =
-          Mod2Pi(std::atan2(Cross(f.c0, f.s0, llx, lly), llx * f.c0 + lly * f.s0) + 0.5 * p);
-      const double len = p + t + Mod2Pi(f.h1 - f.h0 - t + p);
+    const double x = std::max(-1.0, 1.0 - ll2 / 8.0);
+    const double p = kTwoPi - std::acos(x);
+    const double turn = Mod2Pi(f.h1 - f.h0 + p);
+    if (p + turn < best) {
+      const double len = p + turn + (CccFirstArcWithin(llx, lly, f.c0, f.s0, f.c1, f.s1, ll, x,
+                                                       turn, false) ? 0.0 : kTwoPi);
       if (len < best) {
         best = len;
         word = Word::kLRL;
@@ -329,6 +354,41 @@ inline double Shortest(const Frame& f, Word* best_word) {
   }
   *best_word = word;
   return best;
+}
+
+// sin and cos of one angle, within 1 ulp of libm for |x| < 1e5 and ~3x faster (every call of
+// the kernel on poses needs two): Cody-Waite reduction by pi/2 in two parts (the first 33 bits
+// of pi/2 times the quadrant is exact), then Taylor polynomials on [-pi/4, pi/4] (the first
+// omitted terms, r^17/17! and r^18/18!, are below half an ulp); the quadrant picks and signs
+// the two by table lookup, not by branches.
+inline void SinCos(double x, double& s, double& c) {
+  if (!(std::abs(x) < 1e5)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPio2Hi = 1.57079632673412561417e+00;  // pi/2 to 33 bits
+  constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
+  constexpr double kShift = 6755399441055744.0;            // 1.5 * 2^52: rounds to an integer
+  const double kd = (x * kTwoOverPi + kShift) - kShift;
+  const int64_t q = static_cast<int64_t>(kd);
+  const double r = (x - kd * kPio2Hi) - kd * kPio2Lo;
+  const double r2 = r * r;
+  const double sr =
+      r + r * r2 *
+              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+              r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0)))))));
+  const double cr =
+      1.0 - 0.5 * r2 +
+      r2 * r2 *
+          (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+          r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0)))))));
+  const double v[2] = {sr, cr};
+  static constexpr double kSign[4] = {1.0, 1.0, -1.0, -1.0};
+  const int qs = static_cast<int>(q & 3), qc = static_cast<int>((q + 1) & 3);
+  s = v[qs & 1] * kSign[qs];
+  c = v[qc & 1] * kSign[qc];
 }
 
 }  // namespace
@@ -356,8 +416,9 @@ Path DubinsPath::ToPath(const Pose& start) const {
 DubinsEndpoint::DubinsEndpoint(const Pose& pose) : DubinsEndpoint(pose.x, pose.y, pose.heading) {}
 
 DubinsEndpoint::DubinsEndpoint(double px, double py, double heading_rad)
-    : x(px), y(py), c(std::cos(heading_rad)), s(std::sin(heading_rad)),
-      heading(heading_rad) {}
+    : x(px), y(py), heading(heading_rad) {
+  SinCos(heading_rad, s, c);
+}
 
 double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho) {
   Word w;

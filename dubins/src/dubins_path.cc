@@ -291,7 +291,7 @@ inline double Shortest(const Frame& f, Word* best_word) {
   // Same-side CSC: the two turns sum to the heading change m (or m + 2*pi when the straight is
   // not between the headings), so only a square root is needed.
   const double m_left = Mod2Pi(f.h1 - f.h0);
-  const double m_right = Mod2Pi(f.h0 - f.h1);
+  const double m_right = m_left > 0.0 ? kTwoPi - m_left : 0.0;  // Mod2Pi(h0 - h1)
   double llx, lly, rrx, rry;
   CentresLL(f, llx, lly);
   CentresRR(f, rrx, rry);

@@ -69,6 +69,17 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     return result;
   }
 
+  // The pair table holds n^2 p^2 doubles: refuse what cannot fit rather than thrash or abort.
+  const double table_mb = 8.0 * n * n * static_cast<double>(p) * p / (1024.0 * 1024.0);
+  const double cap_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : 2048.0;
+  if (table_mb > cap_mb) {
+    result.status = PlanStatus::kMemoryLimit;
+    result.message = "segment tables would need " + std::to_string(static_cast<int64_t>(table_mb)) +
+                     " MB (limit " + std::to_string(static_cast<int64_t>(cap_mb)) +
+                     " MB); use a coarser resolution_deg";
+    return result;
+  }
+
   // Endpoints at every grid heading of every target (the trigonometry of the whole search).
   std::vector<double> heading(p);
   for (int k = 0; k < p; ++k) heading[k] = kTwoPi * k / p;

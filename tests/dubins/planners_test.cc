@@ -111,6 +111,20 @@ TEST(DubinsPlanners, GlobalEvaluatesEveryStringQuickly) {
   EXPECT_EQ(fixed.details["order"].get<std::vector<int>>(), (std::vector<int>{2, 0, 1}));
 }
 
+TEST(DubinsPlanners, GlobalStopsAtTheTimeLimitWithTheBestSoFar) {
+  const auto r = Registry();
+  PlanOptions o;
+  o.time_limit_s = 0.3;
+  // 4 targets at 1 degree: 24 * 360^3 = 1.1e9 strings, far more than 0.3 s allows.
+  const Scenario s = testing::ThesisScenarios(4, 1, 8)[0];
+  const PlanResult res = r.Create("dubins-global")->Plan(s, o);
+  EXPECT_EQ(res.status, PlanStatus::kTimeLimit) << res.message;
+  EXPECT_TRUE(res.senses_all);
+  EXPECT_LT(res.stats.evaluations, int64_t{24} * 360 * 360 * 360);
+  EXPECT_EQ(res.stats.evaluations % (360 * 360), 0);  // whole (order, first heading) items
+  EXPECT_EQ(testing::IndependentCheck(s, res), "");
+}
+
 TEST(DubinsPlanners, DeterministicGivenTheSeed) {
   const auto r = Registry();
   const Scenario s = testing::ThesisScenarios(3, 1, 12)[0];

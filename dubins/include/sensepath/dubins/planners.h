@@ -7,6 +7,8 @@
 //
 //   dubins-global            §2.2.1  every heading on a grid of `resolution_deg`: n! p^(n-1)
 //                                    strings, on std::threads, from cached segment tables
+//                                    (n^2 p^2 doubles; status memory_limit beyond
+//                                    PlanOptions::memory_limit_mb, default 2 GB; no trace)
 //   dubins-bracket           §2.2.2  Fig. 2.4: coarse grid, recentre, shrink interval and step
 //   dubins-bracket-boundary  §2.2.2  Fig. 2.5: halve the interval, evaluate only its bounds
 //   dubins-parabola          §2.2.2  parabola through three points, its vertex the next guess

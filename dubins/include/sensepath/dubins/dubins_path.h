@@ -5,9 +5,11 @@
 //
 // Two entry points:
 //   * DubinsShortestLength(): the length only, the hot kernel of the constrained-end
-//     optimizers. No allocation, two sincos pairs (or none with DubinsEndpoint), square roots
-//     for the two same-side CSC words, one atan2 only for a mixed CSC word whose straight alone
-//     is shorter than the best so far, one acos and atan2 only for a CCC word that can still win.
+//     optimizers. No allocation; one sine/cosine pair per pose (its own 1-ulp polynomial, or
+//     none with a precomputed DubinsEndpoint); square roots for the two same-side CSC words
+//     (their turns sum to the heading change, or one more turn: an arc test decides); one atan2
+//     for a mixed CSC word, and only when cheap lower bounds say it can still win; one acos for
+//     a CCC word, likewise, and no atan2 (its turn count is again an arc test).
 //   * DubinsShortest() / DubinsAllWords(): the words with their three segment lengths, for
 //     paths, `sensepath dubins --all` and the tests.
 // Lengths are exact up to rounding; angles within 1e-9 rad of a full turn are taken as zero (a

@@ -118,7 +118,10 @@ std::vector<int> ParseOrder(const std::string& text, int n) {
 
 std::string OrderToString(const std::vector<int>& order) {
   std::string s;
-  for (size_t i = 0; i < order.size(); ++i) s += (i ? "," : "") + std::to_string(order[i]);
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (i) s += ',';
+    s += std::to_string(order[i]);
+  }
   return s;
 }
 

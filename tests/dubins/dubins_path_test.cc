@@ -45,8 +45,19 @@ TEST(DubinsPath, AgreesWithOmplOn100000RandomPairs) {
   std::uniform_real_distribution<double> pos(-4.0 * kRho, 4.0 * kRho), ang(-kPi, kPi);
   int agree = 0;
   std::vector<std::string> ompl_wrong;
+  int ompl_would_abort = 0;
   for (int k = 0; k < 100000; ++k) {
     const Pose from{pos(rng), pos(rng), ang(rng)}, to{pos(rng), pos(rng), ang(rng)};
+    // Debian builds OMPL with assertions on; it aborts when one of its words turns within ~1e-6
+    // rad of a full circle (its mod2pi snapping trips its own check). Such pairs are skipped.
+    bool near_full_turn = false;
+    for (const DubinsPath& w : DubinsAllWords(from, to, kRho))
+      if (w.feasible)
+        for (int i : {0, 2}) near_full_turn |= w.t[i] < 1e-6 || w.t[i] > kTwoPi - 1e-6;
+    if (near_full_turn) {
+      ++ompl_would_abort;
+      continue;
+    }
     a->setXY(from.x, from.y);
     a->setYaw(from.heading);
     b->setXY(to.x, to.y);
@@ -78,7 +89,7 @@ TEST(DubinsPath, AgreesWithOmplOn100000RandomPairs) {
     ompl_wrong.push_back(name.str());
   }
   std::cout << "[ oracle   ] " << agree << " of 100000 pairs agree with OMPL to 1e-9; OMPL wrong on "
-            << ompl_wrong.size() << "\n";
+            << ompl_wrong.size() << "; skipped (OMPL would abort) " << ompl_would_abort << "\n";
   for (size_t i = 0; i < ompl_wrong.size() && i < 5; ++i) std::cout << "    " << ompl_wrong[i] << "\n";
   EXPECT_GE(agree, 99000);
 }

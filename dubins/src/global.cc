@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <thread>
 
 #include "sensepath/core/angle.h"
@@ -109,23 +110,27 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     for (int l = 0; l < p; ++l) out[l] = DubinsShortestLength(from, ends[b * p + l], rho);
   });
 
-  // Strings: items are (order, first heading); inner levels enumerate the other headings.
+  // Strings: items are (order, first heading); inner levels enumerate the other headings. The
+  // time limit is checked between rows of p strings, and only once a thread holds a string,
+  // so a stopped search still returns the best complete string found.
   const int64_t items = static_cast<int64_t>(orders.size()) * p;
-  int64_t per_item = 1;
-  for (int i = 0; i < n - 2; ++i) per_item *= p;
+  double total_strings = static_cast<double>(orders.size());
+  for (int i = 0; i < n - 1; ++i) total_strings *= p;
   std::vector<Best> best(threads);
-  std::vector<int64_t> done(threads, 0);
+  std::vector<int64_t> strings(threads, 0), items_done(threads, 0);
   std::atomic<bool> timed_out{false};
   const double limit = options.time_limit_s;
+  auto stop = [&](const Best& b) {
+    if (b.k.empty()) return false;
+    if (timed_out.load(std::memory_order_relaxed)) return true;
+    if (std::isfinite(limit) && budget.elapsed_s() >= limit) timed_out = true;
+    return timed_out.load(std::memory_order_relaxed);
+  };
   ParallelFor(items, threads, [&](int64_t item, int tid) {
-    if (timed_out.load(std::memory_order_relaxed)) return;
-    if (std::isfinite(limit) && budget.elapsed_s() >= limit) {
-      timed_out = true;
-      return;
-    }
+    Best& b = best[tid];
+    if (stop(b)) return;
     const std::vector<int>& order = orders[item / p];
     const int k0 = static_cast<int>(item % p);
-    Best& b = best[tid];
     std::vector<int> k(n - 1);
     k[0] = k0;
     const double base = first[order[0] * p + k0];
@@ -145,6 +150,7 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
             arg = l;
           }
         }
+        strings[tid] += p;
         if (b.Better(prefix + m, item)) {
           b.length = prefix + m;
           b.item = item;
@@ -154,12 +160,14 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
         return;
       }
       for (int l = 0; l < p; ++l) {
+        if (level == n - 3 && stop(b)) return;
         k[level] = l;
         self(self, level + 1, prefix + row[l]);
       }
     };
     if (n == 2) {
       const double len = base + last[(static_cast<size_t>(order[0]) * n + order[1]) * p + k0];
+      strings[tid] += 1;
       if (b.Better(len, item)) {
         b.length = len;
         b.item = item;
@@ -168,20 +176,22 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     } else {
       rec(rec, 1, base);
     }
-    ++done[tid];
+    ++items_done[tid];
   });
 
   Best overall;
   for (const Best& b : best)
-    if (overall.Better(b.length, b.item) && !b.k.empty()) overall = b;
-  int64_t items_done = 0;
-  for (int64_t d : done) items_done += d;
-  result.stats.evaluations = items_done * per_item;
-  result.stats.iterations = items_done;
+    if (!b.k.empty() && overall.Better(b.length, b.item)) overall = b;
+  for (int t = 0; t < threads; ++t) {
+    result.stats.evaluations += strings[t];
+    result.stats.iterations += items_done[t];
+  }
   if (timed_out) {
     result.status = PlanStatus::kTimeLimit;
-    result.message = "time limit reached after " + std::to_string(result.stats.evaluations) +
-                     " of " + std::to_string(items * per_item) + " strings";
+    std::ostringstream msg;
+    msg << "time limit reached after " << result.stats.evaluations << " of " << total_strings
+        << " strings";
+    result.message = msg.str();
   }
   if (overall.k.empty()) return result;
   budget.MarkBest();

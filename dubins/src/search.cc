@@ -37,7 +37,7 @@ double Evaluator::operator()(const std::vector<double>& x_in) {
     status_ = PlanStatus::kEvaluationLimit;
     return std::numeric_limits<double>::infinity();
   }
-  if (budget_ && budget_->TimeUp()) {
+  if (budget_ && evaluations_ > 0 && budget_->TimeUp()) {  // the first point is always evaluated
     status_ = PlanStatus::kTimeLimit;
     return std::numeric_limits<double>::infinity();
   }

@@ -121,7 +121,19 @@ TEST(DubinsPlanners, GlobalStopsAtTheTimeLimitWithTheBestSoFar) {
   EXPECT_EQ(res.status, PlanStatus::kTimeLimit) << res.message;
   EXPECT_TRUE(res.senses_all);
   EXPECT_LT(res.stats.evaluations, int64_t{24} * 360 * 360 * 360);
-  EXPECT_EQ(res.stats.evaluations % (360 * 360), 0);  // whole (order, first heading) items
+  EXPECT_GT(res.stats.evaluations, 0);
+  EXPECT_EQ(res.stats.evaluations % 360, 0);  // whole rows of the last free heading
+  EXPECT_EQ(testing::IndependentCheck(s, res), "");
+}
+
+TEST(DubinsPlanners, GlobalReturnsAStringEvenWhenTheLimitIsShorterThanTheTables) {
+  const auto r = Registry();
+  PlanOptions o;
+  o.time_limit_s = 1e-6;
+  const Scenario s = testing::ThesisScenarios(5, 1, 9)[0];  // 120 * 360^4 strings
+  const PlanResult res = r.Create("dubins-global")->Plan(s, o);
+  EXPECT_EQ(res.status, PlanStatus::kTimeLimit);
+  EXPECT_TRUE(res.senses_all);
   EXPECT_EQ(testing::IndependentCheck(s, res), "");
 }
 

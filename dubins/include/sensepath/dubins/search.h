@@ -34,7 +34,8 @@ class Evaluator {
   Evaluator(Objective f, SearchBounds bounds, int64_t max_evaluations = 0, Budget* budget = nullptr,
             std::vector<std::vector<double>>* trace = nullptr, double tag = 0.0);
 
-  /// f at x (wrapped when periodic); +infinity once stopped.
+  /// f at x (wrapped when periodic); +infinity once stopped. The first point is evaluated
+  /// whatever the time, so a stopped search still has a best point.
   double operator()(const std::vector<double>& x);
   bool stopped() const { return status_ != PlanStatus::kOk; }
   /// kOk, kEvaluationLimit or kTimeLimit.

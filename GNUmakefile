@@ -39,4 +39,16 @@ bench: deps build
 	@experiments/bench/run-all $(BUILD)
 
 clean:
-	rm -rf $(BUILD) build-asan build-debug demo.svg
+	rm -rf $(BUILD) build-asan build-debug demo.svg paper/generated
+	cd paper && latexmk -C paper.tex 2>/dev/null || true
+
+# The paper (paper/paper.tex): the figure run, then its inputs (figures, captions, report tables,
+# the thesis-vs-sensepath table) into paper/generated, then latexmk. QUICK=1 uses the reduced
+# configs. TeX Live is installed only here, never for demo or test.
+FIGDIR := $(BUILD)/figures$(if $(QUICK),-quick)
+paper: build
+	@scripts/install-deps --paper
+	experiments/plots/make-figures $(if $(QUICK),--quick) --bin $(SENSEPATH) --jobs $(JOBS) --out $(FIGDIR)
+	paper/make-inputs --figures $(FIGDIR) --bin $(SENSEPATH) $(if $(QUICK),--quick)
+	paper/check-inputs --figures $(FIGDIR)
+	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error paper.tex

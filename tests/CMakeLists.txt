@@ -44,3 +44,9 @@ sensepath_add_test(experiments_cli_test
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(experiments_cli_test sensepath)
 target_compile_definitions(experiments_cli_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The paper's inputs are all generated and current after a quick figure run (no TeX needed).
+add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/bin/sensepath)
+set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)

@@ -2,7 +2,8 @@
 //   1. shortest Dubins length on the same 1,000,000 random pose pairs: sensepath's
 //      DubinsShortestLength against OMPL's DubinsStateSpace::distance; the ratio is printed;
 //   2. dubins-global, 3 targets at 1 degree (777,600 strings), wall time;
-//   3. every constrained-end planner on 200 seeded thesis scenarios (3 targets): mean length,
+//   3. every constrained-end planner, heading (dubins-*) and linkage (linkage-*, §2.3)
+//      parameterizations, on 200 seeded thesis scenarios (3 targets): mean length,
 //      evaluations and wall time, as a table against dubins-global.
 // Pairs: positions uniform in [-4 rho, 4 rho]^2, headings uniform in [-pi, pi), rho = 1700,
 // from std::mt19937_64 seed 2003. Debian's OMPL is built with assertions on and aborts on
@@ -22,6 +23,7 @@
 #include "sensepath/dubins/dubins_path.h"
 #include "sensepath/dubins/register.h"
 #include "sensepath/experiments/generate.h"
+#include "sensepath/linkage/register.h"
 
 namespace {
 
@@ -141,6 +143,7 @@ class Recorder : public benchmark::ConsoleReporter {
 void PlannerTable(int count) {
   sensepath::PlannerRegistry registry;
   sensepath::dubins::RegisterDubinsPlanners(registry);
+  sensepath::linkage::RegisterLinkagePlanners(registry);
   sensepath::experiments::GenerateOptions o;
   o.targets = 3;
   o.count = count;

@@ -672,20 +672,139 @@ def validation_figure(exps, number, source, title):
     return fig, caption
 
 
-def landscape_placeholder(number, title):
-    fig, ax = plt.subplots(figsize=(6, 4))
-    no_data(ax, "Not drawn: `sensepath landscape` needs the dubins/ and linkage/\n"
-                "parameterizations, which are not merged yet.")
-    return fig, (f"Thesis Fig. {number}: {title}. Not drawn: the landscape verb needs the dubins "
-                 "and linkage components (issue 6 item 5), not merged yet. Missing: "
-                 "dubins-global, linkage-global.")
+# ---------------------------------------------------------------------------------------------
+# Landscapes of the constrained-end parameterizations (Figs. 2.6 and 2.9), from
+# `sensepath landscape`, which also measures how rugged a surface is.
+
+def _landscape(sensepath, scenario, *args):
+    """Runs `sensepath landscape` on a scenario dict; returns (csv rows, roughness dict, trace)."""
+    import os
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        sc = os.path.join(tmp, "s.json")
+        with open(sc, "w") as f:
+            json.dump(scenario, f)
+        out = os.path.join(tmp, "l.csv")
+        cmd = [sensepath, "landscape", "--scenario", sc, "--out", out] + list(args)
+        trace_path = None
+        if "--trace-planner" in args:
+            trace_path = os.path.join(tmp, "t.csv")
+            cmd += ["--trace-out", trace_path]
+        text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+        rows = list(csv.DictReader(open(out)))
+        trace = list(csv.DictReader(open(trace_path))) if trace_path else []
+    # "roughness: L lines, J jumps per line, total variation T Rt per line, largest jump X Rt"
+    words = text.replace(",", "").split()
+    rough = {"lines": int(words[1]), "jumps": float(words[3]), "tv": float(words[9]),
+             "largest": float(words[15])}
+    return rows, rough, trace
+
+
+def _pair_scenarios(count, seed, close):
+    """Two-target scenarios: a pair 0.3-0.6 Rt apart (close) or 4-6 Rt apart (far), thesis units."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        heading = float(rng.uniform(0, 2 * math.pi))
+        centre = rng.uniform(1.0, 2.0, size=2) * 1700.0 * (1.0 if close else 3.0)
+        sep = float(rng.uniform(0.3, 0.6) if close else rng.uniform(4.0, 6.0)) * 1700.0
+        a = float(rng.uniform(0, 2 * math.pi))
+        t0 = centre + 0.5 * sep * np.array([math.cos(a), math.sin(a)])
+        t1 = centre - 0.5 * sep * np.array([math.cos(a), math.sin(a)])
+        out.append({"vehicle": {"x": 0.0, "y": 0.0, "heading": heading},
+                    "targets": [t0.tolist(), t1.tolist()]})
+    return out
+
+
+def fig2_6(exps):
+    sensepath = exps["paths"].sensepath
+    quick = exps["paths"].quick
+    points = 180 if quick else 720
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    rng = np.random.default_rng(26)
+    notes = []
+    for k, ax in enumerate(axes):
+        side = 2.35 * 1700.0
+        sc = {"vehicle": {"x": float(rng.uniform(0, side)), "y": float(rng.uniform(0, side)),
+                          "heading": float(rng.uniform(0, 2 * math.pi))},
+              "targets": [rng.uniform(0, side, size=2).tolist() for _ in range(3)]}
+        rows, rough, trace = _landscape(sensepath, sc, "--param", "dubins-reduced", "--dims", "0",
+                                        "--points", str(points), "--order", "0,1,2",
+                                        "--trace-planner", "dubins-reduced")
+        x = [math.degrees(float(r["x0"])) for r in rows]
+        y = [float(r["length"]) / 1700.0 for r in rows]
+        ax.plot(x, y, lw=1, label="path length")
+        tx = [math.degrees(float(t["x0"])) % 360 for t in trace]
+        ty = [float(t["length"]) / 1700.0 for t in trace]
+        ax.plot(tx, ty, "r.", ms=3, label="bracketing evaluations")
+        best = min(range(len(y)), key=lambda i: y[i])
+        ax.plot([x[best]], [y[best]], "k*", ms=10, label="grid minimum")
+        ax.set_xlabel("heading into the first target (deg)")
+        ax.set_ylabel("path length (Rt)")
+        ax.set_title(f"({'ab'[k]}) order 0,1,2: {rough['jumps']:.0f} jumps")
+        ax.legend(fontsize=7)
+        found = min(ty) if ty else float("nan")
+        notes.append(f"({'ab'[k]}) grid minimum {y[best]:.3f} Rt, bracketing search found "
+                     f"{found:.3f} Rt with {len(trace)} evaluations, {rough['jumps']:.0f} jumps, "
+                     f"total variation {rough['tv']:.1f} Rt")
+    caption = ("Thesis Fig. 2.6: path length vs heading into the first target for two seeded "
+               "three-target problems (reduced-variable Dubins strings, §2.2.3, order 0,1,2, "
+               f"{points} grid points), with the points the bracketing search (dubins-reduced) "
+               "evaluated. " + "; ".join(notes) + ". Ran `sensepath landscape --param "
+               "dubins-reduced --trace-planner dubins-reduced`.")
+    return fig, caption
+
+
+def fig2_9(exps):
+    sensepath = exps["paths"].sensepath
+    quick = exps["paths"].quick
+    points = 60 if quick else 180
+    count = 3 if quick else 30
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4))
+    stats = {}
+    for close in (False, True):
+        for param in ("dubins", "linkage"):
+            jumps, tvs = [], []
+            for k, sc in enumerate(_pair_scenarios(count, 29 if close else 92, close)):
+                dims = "0,1" if param == "linkage" else "0"
+                rows, rough, _ = _landscape(sensepath, sc, "--param", param, "--dims", dims,
+                                            "--points", str(points))
+                jumps.append(rough["jumps"])
+                tvs.append(rough["tv"])
+                if param == "linkage" and k == 0:
+                    ax = axes[1 if close else 0]
+                    z = np.array([float(r["length"]) / 1700.0 for r in rows]).reshape(points, points)
+                    im = ax.imshow(z, origin="lower", extent=[0, 360, 0, 360], aspect="auto",
+                                   cmap="viridis")
+                    fig.colorbar(im, ax=ax, label="path length (Rt)")
+                    ax.set_xlabel("phi1, segment one (deg)")
+                    ax.set_ylabel("phi1, segment two (deg)")
+                    ax.set_title(f"({'ba'[not close]}) {'close' if close else 'far'} pair: "
+                                 f"{rough['jumps']:.1f} jumps per line")
+            stats[(close, param)] = (float(np.mean(jumps)), float(np.mean(tvs)))
+    ax = axes[2]
+    labels = ["dubins far", "dubins close", "linkage far", "linkage close"]
+    keys = [(False, "dubins"), (True, "dubins"), (False, "linkage"), (True, "linkage")]
+    ax.bar(labels, [stats[k][0] for k in keys], color=["#9ecae1", "#3182bd", "#fdae6b", "#e6550d"])
+    ax.set_ylabel("mean jumps per grid line")
+    ax.set_title(f"(c) roughness over {count} seeded pairs each")
+    ax.tick_params(axis="x", labelsize=8)
+    nums = "; ".join(f"{l}: {stats[k][0]:.2f} jumps per line, total variation {stats[k][1]:.1f} Rt"
+                     for l, k in zip(labels, keys))
+    caption = ("Thesis Fig. 2.9: path-length surfaces of two-target linkage tours over the phi1 "
+               "of both segments (§2.3), (a) targets 4-6 Rt apart, (b) 0.3-0.6 Rt apart, "
+               f"{points} x {points} grid; (c) roughness over {count} seeded pairs of each kind, "
+               "for the heading (dubins, 1-D) and linkage (2-D) parameterizations. A jump is a "
+               "step between grid neighbours steeper than 10 Rt per radian. " + nums +
+               ". Ran `sensepath landscape`.")
+    return fig, caption
 
 
 def all_figures(exps):
     p = exps["paths"]
     return {
-        "fig2_6": lambda: landscape_placeholder("2.6", "path length vs heading into the first target"),
-        "fig2_9": lambda: landscape_placeholder("2.9", "path-length surfaces for two-target tours"),
+        "fig2_6": lambda: fig2_6(exps),
+        "fig2_9": lambda: fig2_9(exps),
         "fig3_11": lambda: path_figure(p, "3.11", "potential-single", "single-source potential field path"),
         "fig3_13": lambda: path_figure(p, "3.13", "potential-multi", "multi-source potential field path"),
         "fig3_14": lambda: path_figure(p, "3.14", "branch-single", "single-source potential field with branching"),

@@ -99,11 +99,9 @@ std::string OptionValue(const json& v, const std::string& field) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_number_integer()) return std::to_string(v.get<int64_t>());
-  if (v.is_number()) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
-    return buf;
-  }
+  // Shortest round-trip form, as OptionSet::Describe writes defaults, so an explicit default
+  // gives the same canonical options (and run key) as an omitted one.
+  if (v.is_number()) return json(v.get<double>()).dump();
   throw InputError(field + ": expected a number, string or boolean");
 }
 
@@ -267,6 +265,9 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
     } catch (const InputError& e) {
       throw InputError(where + "options: " + e.what());
     }
+    for (const OptionInfo& info : registry.Find(spec.name)->describe())
+      spec.all_options[info.key] = info.default_value;
+    for (const auto& [k, v] : spec.options) spec.all_options[k] = v;
     if (!labels.insert(spec.label).second)
       throw InputError(where + "label: duplicate label '" + spec.label + "'");
     c.planners.push_back(std::move(spec));

@@ -56,7 +56,7 @@ std::vector<RunSpec> ExpandRuns(const ExperimentConfig& c) {
   std::vector<RunSpec> runs;
   std::set<std::string> seen;
   std::vector<std::string> options;
-  for (const PlannerSpec& p : c.planners) options.push_back(CanonicalOptions(p.options));
+  for (const PlannerSpec& p : c.planners) options.push_back(CanonicalOptions(p.all_options));
   for (size_t si = 0; si < c.scenarios.size(); ++si) {
     const std::string hash = ScenarioHash(c.scenarios[si]);
     for (size_t pi = 0; pi < c.planners.size(); ++pi)
@@ -121,12 +121,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
   std::vector<std::string> options, all_options;
   for (const PlannerSpec& p : c.planners) {
     options.push_back(CanonicalOptions(p.options));
-    // Every option with its value: the planner's defaults overridden by the config's.
-    KeyValues all;
-    if (const auto* entry = registry.Find(p.name))
-      for (const OptionInfo& info : entry->describe()) all[info.key] = info.default_value;
-    for (const auto& [k, v] : p.options) all[k] = v;
-    all_options.push_back(CanonicalOptions(all));
+    all_options.push_back(CanonicalOptions(p.all_options));
   }
 
   std::atomic<size_t> next{0};

@@ -92,13 +92,20 @@ TEST_F(Runner, RunKeyIsIndependentOfTheConfigThatListsIt) {
   std::set<std::string> keys;
   for (const auto& r : a) keys.insert(r.key);
   for (const auto& r : b) EXPECT_TRUE(keys.count(r.key)) << "same run, same key";
+  // Giving a default explicitly is the same run as leaving it out.
+  json explicit_default = Base();
+  explicit_default["planners"][0]["options"] = {{"sensing", "nodes"}, {"max_steps", 5000}};
+  EXPECT_EQ(ExpandRuns(ParseExperimentConfig(explicit_default, "", registry_))[0].key, a[0].key);
   // Anything that changes the result changes the key.
   const auto& r = a[0];
-  const std::string k = RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 1, 10, 0, 0);
+  const ExperimentConfig c = ParseExperimentConfig(Base(), "", registry_);
+  const std::string opts = CanonicalOptions(c.planners[0].all_options);
+  const std::string k = RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 10, 0, 0);
   EXPECT_EQ(k, r.key);
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 1, 11, 0, 0));
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 2, 10, 0, 0));
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.2351, 1, 10, 0, 0));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 11, 0, 0));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 2, 10, 0, 0));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.2351, 1, 10, 0, 0));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 1, 10, 0, 0));
 }
 
 TEST_F(Runner, BadConfigsNameTheField) {

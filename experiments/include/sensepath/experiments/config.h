@@ -20,6 +20,9 @@ struct PlannerSpec {
   std::string name;     ///< registry name (DESIGN.md planner names)
   std::string label;    ///< how reports and plots name it; defaults to `name`
   KeyValues options;    ///< key=value options, as `sensepath plan --opt`
+  /// Every option of the planner: its defaults overridden by `options`. The run key is built
+  /// from these, so giving a default explicitly or leaving it out is the same run.
+  KeyValues all_options;
   bool optional = false;  ///< skipped with a note when `name` is not registered
 };
 

@@ -25,8 +25,9 @@ struct RunSpec {
   std::string key;   ///< RunKey()
 };
 
-/// The run key: hash of scenario content, planner, canonical options, step, seed and limits;
-/// the same run listed by two configs has the same key.
+/// The run key: hash of scenario content, planner, canonical options (every option, defaults
+/// filled in: PlannerSpec::all_options), step, seed and limits; the same run listed by two
+/// configs has the same key.
 std::string RunKey(const std::string& scenario_hash, const std::string& planner,
                    const std::string& canonical_options, double step_rad, uint64_t seed,
                    double time_limit_s, int64_t node_limit, double memory_limit_mb);

@@ -12,6 +12,7 @@ import csv
 import io
 import json
 import math
+import os
 import sqlite3
 import subprocess
 
@@ -672,20 +673,120 @@ def validation_figure(exps, number, source, title):
     return fig, caption
 
 
-def landscape_placeholder(number, title):
+def landscape_placeholder(number, title, why):
     fig, ax = plt.subplots(figsize=(6, 4))
-    no_data(ax, "Not drawn: `sensepath landscape` needs the dubins/ and linkage/\n"
-                "parameterizations, which are not merged yet.")
-    return fig, (f"Thesis Fig. {number}: {title}. Not drawn: the landscape verb needs the dubins "
-                 "and linkage components (issue 6 item 5), not merged yet. Missing: "
-                 "dubins-global, linkage-global.")
+    no_data(ax, "Not drawn: " + why)
+    return fig, f"Thesis Fig. {number}: {title}. Not drawn: {why}"
 
 
-def all_figures(exps):
+def has_verb(sensepath, verb):
+    return subprocess.run([sensepath, verb, "--help"], capture_output=True).returncode == 0
+
+
+def write_scenarios(sensepath, targets, count, seed, folder):
+    """Seeded scenarios (thesis §4.1.1), one JSON file each (`landscape` reads one scenario)."""
+    os.makedirs(folder, exist_ok=True)
+    text = subprocess.run([sensepath, "generate", "--targets", str(targets), "--count", str(count),
+                           "--seed", str(seed)], check=True, capture_output=True, text=True).stdout
+    paths = []
+    for k, line in enumerate(text.splitlines()):
+        path = os.path.join(folder, f"t{targets}-s{seed}-{k}.json")
+        with open(path, "w") as f:
+            f.write(line + "\n")
+        paths.append((path, json.loads(line)))
+    return paths
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def landscape_runs(ctx, args, name):
+    out = os.path.join(ctx["data"], "landscape", name)
+    subprocess.run([ctx["bin"], "landscape", *args, "--out", out + ".csv"], check=True,
+                   capture_output=True, text=True)
+    return out
+
+
+def fig2_6(ctx):
+    title = "path length vs heading into the first target, two 3-target problems, with the points a bracketing search evaluated"
+    if not has_verb(ctx["bin"], "landscape"):
+        return landscape_placeholder("2.6", title, "this build has no `sensepath landscape` verb "
+                                     "(dubins/ parameterizations not merged).")
+    points = 90 if ctx["quick"] else 720
+    scen = write_scenarios(ctx["bin"], 3, 2, 206, os.path.join(ctx["data"], "landscape"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    notes = []
+    for ax, (path, sj), tag in zip(axes, scen, "ab"):
+        rt = sj["vehicle"].get("turn_radius", 1700.0)
+        base = landscape_runs(ctx, ["--scenario", path, "--param", "dubins-reduced", "--dims", "0",
+                                    "--points", str(points), "--order", "0,1,2",
+                                    "--trace-planner", "dubins-reduced",
+                                    "--trace-out", os.path.join(ctx["data"], "landscape",
+                                                                f"fig2_6{tag}-trace.csv")],
+                              f"fig2_6{tag}")
+        rows = read_csv(base + ".csv")
+        x = [float(r["x0"]) for r in rows]
+        y = [float(r["length"]) / rt for r in rows]
+        ax.plot(x, y, "-", lw=1, label="path length")
+        trace = read_csv(os.path.join(ctx["data"], "landscape", f"fig2_6{tag}-trace.csv"))
+        tr = [r for r in trace if "x0" in r and "x1" not in r and float(r.get("order_index", 0)) == 0]
+        if tr:
+            ax.plot([float(r["x0"]) % (2 * math.pi) for r in tr],
+                    [float(r["length"]) / rt for r in tr], "r.", ms=4, label="dubins-reduced evaluations")
+        notes.append(f"({tag}) {os.path.basename(path)}: min {min(y):.3f} Rt, {len(tr)} traced points")
+        ax.set_xlabel("heading into the first target (rad)")
+        ax.set_ylabel("path length (Rt)")
+        ax.set_title(f"({tag})")
+        ax.legend(fontsize=7)
+    caption = (f"Thesis Fig. {'2.6'}: {title}. `sensepath landscape --param dubins-reduced --dims 0 "
+               f"--points {points} --order 0,1,2 --trace-planner dubins-reduced` on two seeded "
+               f"3-target scenarios (generate --seed 206); " + "; ".join(notes) + ".")
+    return fig, caption
+
+
+def fig2_9(ctx):
+    title = "path-length surfaces of two-target tours over phi for both linkage segments, targets far apart (a) and close together (b)"
+    if not has_verb(ctx["bin"], "landscape"):
+        return landscape_placeholder("2.9", title, "this build has no `sensepath landscape` verb "
+                                     "(linkage/ parameterization not merged).")
+    points = 40 if ctx["quick"] else 150
+    scen = write_scenarios(ctx["bin"], 2, 100, 209, os.path.join(ctx["data"], "landscape"))
+    def gap(sj):
+        (ax_, ay), (bx, by) = sj["targets"]
+        return math.hypot(ax_ - bx, ay - by) / sj["vehicle"].get("turn_radius", 1700.0)
+    scen.sort(key=lambda ps: gap(ps[1]))
+    picks = [scen[-1], scen[0]]  # far apart, close together
+    fig = plt.figure(figsize=(11, 4.8))
+    notes = []
+    for k, ((path, sj), tag) in enumerate(zip(picks, "ab")):
+        rt = sj["vehicle"].get("turn_radius", 1700.0)
+        base = landscape_runs(ctx, ["--scenario", path, "--param", "linkage", "--dims", "0,1",
+                                    "--points", str(points)], f"fig2_9{tag}")
+        rows = read_csv(base + ".csv")
+        x0 = np.array([float(r["x0"]) for r in rows]).reshape(points, points)
+        x1 = np.array([float(r["x1"]) for r in rows]).reshape(points, points)
+        z = np.array([float(r["length"]) / rt for r in rows]).reshape(points, points)
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        ax.plot_surface(x0, x1, np.where(np.isfinite(z), z, np.nan), cmap="viridis", lw=0)
+        ax.set_xlabel("phi segment 1 (rad)")
+        ax.set_ylabel("phi segment 2 (rad)")
+        ax.set_zlabel("length (Rt)")
+        ax.set_title(f"({tag}) targets {gap(sj):.2f} Rt apart")
+        notes.append(f"({tag}) {os.path.basename(path)}, targets {gap(sj):.2f} Rt apart")
+    caption = (f"Thesis Fig. 2.9: {title}. `sensepath landscape --param linkage --dims 0,1 --points "
+               f"{points}` on the farthest- and closest-target scenarios of 100 seeded 2-target ones "
+               "(generate --seed 209); " + "; ".join(notes) + ".")
+    return fig, caption
+
+
+def all_figures(exps, ctx):
+    """ctx: {"bin": sensepath executable, "data": folder for derived data, "quick": bool}."""
     p = exps["paths"]
     return {
-        "fig2_6": lambda: landscape_placeholder("2.6", "path length vs heading into the first target"),
-        "fig2_9": lambda: landscape_placeholder("2.9", "path-length surfaces for two-target tours"),
+        "fig2_6": lambda: fig2_6(ctx),
+        "fig2_9": lambda: fig2_9(ctx),
         "fig3_11": lambda: path_figure(p, "3.11", "potential-single", "single-source potential field path"),
         "fig3_13": lambda: path_figure(p, "3.13", "potential-multi", "multi-source potential field path"),
         "fig3_14": lambda: path_figure(p, "3.14", "branch-single", "single-source potential field with branching"),

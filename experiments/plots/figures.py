@@ -665,8 +665,11 @@ def validation_figure(exps, number, source, title):
              for h in common]
         pct = [100 * (1 - by_label["lrta"][h]["length"] / by_label["dubins-global"][h]["length"])
                for h in common if by_label["dubins-global"][h]["length"] > 0]
-        summary = (f" Over {len(common)} scenarios LRTA* - global: mean {np.mean(d):.3f} Rt, "
-                   f"LRTA* shorter by {np.mean(pct):.1f} % on average.")
+        shorter = np.mean(pct) if pct else float("nan")
+        summary = (f" Over {len(common)} scenarios, LRTA* minus global search: mean "
+                   f"{np.mean(d):.3f} Rt (sigma {np.std(d, ddof=1) if len(d) > 1 else 0:.3f}); "
+                   f"LRTA* is {abs(shorter):.1f} % {'shorter' if shorter >= 0 else 'longer'} "
+                   "on average.")
     ax.set_title(f"Fig. {number}: {source} sensor")
     caption = (f"Thesis Fig. {number}: {title}.{summary}" + missing_note(exp.missing(wanted)) + " "
                + exp.describe(rows=rows))

@@ -2,7 +2,7 @@
 # 100 ... 10,000, at dpsi = 0.177 rad on 3-target scenarios (thesis: 2,000 scenarios).
 name: run-limit
 scenarios:
-  generate: {targets: 3, count: 200, seed: 2003}
+  generate: {targets: 3, count: 100, seed: 2003}
 planners:
   - {name: nilrta, label: nilrta-100, optional: true, options: {run_limit: 100}}
   - {name: nilrta, label: nilrta-500, optional: true, options: {run_limit: 500}}

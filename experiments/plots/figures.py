@@ -12,6 +12,7 @@ import csv
 import io
 import json
 import math
+import os
 import sqlite3
 import subprocess
 
@@ -664,8 +665,11 @@ def validation_figure(exps, number, source, title):
              for h in common]
         pct = [100 * (1 - by_label["lrta"][h]["length"] / by_label["dubins-global"][h]["length"])
                for h in common if by_label["dubins-global"][h]["length"] > 0]
-        summary = (f" Over {len(common)} scenarios LRTA* - global: mean {np.mean(d):.3f} Rt, "
-                   f"LRTA* shorter by {np.mean(pct):.1f} % on average.")
+        shorter = np.mean(pct) if pct else float("nan")
+        summary = (f" Over {len(common)} scenarios, LRTA* minus global search: mean "
+                   f"{np.mean(d):.3f} Rt (sigma {np.std(d, ddof=1) if len(d) > 1 else 0:.3f}); "
+                   f"LRTA* is {abs(shorter):.1f} % {'shorter' if shorter >= 0 else 'longer'} "
+                   "on average.")
     ax.set_title(f"Fig. {number}: {source} sensor")
     caption = (f"Thesis Fig. {number}: {title}.{summary}" + missing_note(exp.missing(wanted)) + " "
                + exp.describe(rows=rows))
@@ -678,7 +682,6 @@ def validation_figure(exps, number, source, title):
 
 def _landscape(sensepath, scenario, *args):
     """Runs `sensepath landscape` on a scenario dict; returns (csv rows, roughness dict, trace)."""
-    import os
     import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         sc = os.path.join(tmp, "s.json")
@@ -800,7 +803,9 @@ def fig2_9(exps):
     return fig, caption
 
 
-def all_figures(exps):
+
+def all_figures(exps, ctx):
+    """ctx: {"bin": sensepath executable, "data": folder for derived data, "quick": bool}."""
     p = exps["paths"]
     return {
         "fig2_6": lambda: fig2_6(exps),

@@ -15,6 +15,7 @@ import math
 import os
 import sqlite3
 import subprocess
+import tempfile
 
 import matplotlib
 
@@ -682,7 +683,6 @@ def validation_figure(exps, number, source, title):
 
 def _landscape(sensepath, scenario, *args):
     """Runs `sensepath landscape` on a scenario dict; returns (csv rows, roughness dict, trace)."""
-    import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         sc = os.path.join(tmp, "s.json")
         with open(sc, "w") as f:

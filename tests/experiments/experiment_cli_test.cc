@@ -119,7 +119,7 @@ scenarios:
 planners:
   - name: potential-single
   - {name: potential-single, label: along, options: {sensing: along}}
-  - {name: lrta, optional: true}
+  - {name: nilrta, options: {run_limit: 50}}
 steps_rad: [0.235, 0.353]
 time_limit_s: 60
 )";
@@ -236,7 +236,7 @@ TEST_F(ExperimentCli, ProgressBarWithEtaOnATerminal) {
   const std::string tty = Slurp(dir_ / "tty.txt");
   EXPECT_NE(tty.find("\r["), std::string::npos) << tty;
   EXPECT_NE(tty.find("ETA"), std::string::npos) << tty;
-  EXPECT_NE(tty.find("48/48 100%"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("72/72 100%"), std::string::npos) << tty;
   EXPECT_NE(tty.find("runs done"), std::string::npos) << tty;
 }
 
@@ -253,7 +253,7 @@ TEST_F(ExperimentCli, ShardsMergeToOneRun) {
   }
   const RunResult m = Sensepath("merge merged.sqlite part1.sqlite part2.sqlite part3.sqlite");
   ASSERT_EQ(m.code, 0) << m.err;
-  EXPECT_NE(m.err.find("48 runs added"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("72 runs added"), std::string::npos) << m.err;
   EXPECT_EQ(Stable((dir_ / "merged.sqlite").string()), Stable((dir_ / "all.sqlite").string()));
   ExpectOneLineError("merge out.sqlite nothere.sqlite", "nothere.sqlite");
 }
@@ -267,7 +267,7 @@ TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
   r = Sensepath("report --db r.sqlite --format csv --metric wall_s");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("planner,step_rad,targets,runs,not_ok,unsensed,mean_wall_s", 0), 0u) << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 2 * 2 * 2);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 3 * 2 * 2);  // labels x steps x targets
   r = Sensepath("report --db r.sqlite --format latex --paired along,potential-single");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("\\begin{tabular}"), std::string::npos);

@@ -16,5 +16,5 @@ function(sensepath_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "SENSEPATH_BIN=${CMAKE_BINARY_DIR}/bin/sensepath;SENSEPATH_SOURCE=${CMAKE_SOURCE_DIR}")
+    PROPERTIES ENVIRONMENT "SENSEPATH_BIN=${CMAKE_BINARY_DIR}/bin/sensepath")
 endfunction()

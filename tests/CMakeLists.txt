@@ -1,9 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc)
+add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc support/cli.cc)
 target_include_directories(sensepath_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sensepath_test_support PUBLIC sensepath::experiments)
+target_link_libraries(sensepath_test_support PUBLIC sensepath::experiments GTest::gtest)
+# The end-to-end fixture (support/cli.h) finds configs and scripts in the source tree.
+target_compile_definitions(sensepath_test_support PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 sensepath_add_test(core_test
   SOURCES core/angle_test.cc core/footprint_test.cc core/path_test.cc core/sense_test.cc
@@ -43,7 +45,6 @@ sensepath_add_test(experiments_cli_test
   SOURCES experiments/experiment_cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(experiments_cli_test sensepath)
-target_compile_definitions(experiments_cli_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The paper's inputs are all generated and current after a quick figure run (no TeX needed).
 add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures

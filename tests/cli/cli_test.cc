@@ -8,67 +8,22 @@
 #include <sstream>
 
 #include "sensepath/experiments/generate.h"
+#include "support/cli.h"
 #include "support/scenarios.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using sensepath::testing::CliRun;
 
-struct RunResult {
-  int code;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sensepath_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    const char* bin = std::getenv("SENSEPATH_BIN");
-    bin_ = bin ? bin : "build/bin/sensepath";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-  RunResult Sensepath(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && timeout 120 '" + bin_ + "' " + args +
-                            " > out.txt 2> err.txt < /dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), Slurp(dir_ / "out.txt"), Slurp(dir_ / "err.txt")};
-  }
-  // Bad input: non-zero exit, exactly one line on stderr, naming `what`.
-  void ExpectOneLineError(const std::string& args, const std::string& what) {
-    const RunResult r = Sensepath(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_NE(r.code, 3) << args << " (internal error)";
-    EXPECT_LT(r.code, 128) << args << " (crashed)";
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
-  }
-
-  fs::path dir_;
-  std::string bin_;
-};
+class Cli : public sensepath::testing::CliTest {};
 
 const char* kGood = R"({"vehicle": {"x": 0, "y": 0, "heading": 1.2},
   "sensor": {"type": "rectangle", "along_track": 820, "cross_track": 2000},
   "targets": [[1500, 800], [2100, 1900], [400, 2600]]})";
 
 TEST_F(Cli, DemoPrintsTableAndWritesSvg) {
-  const RunResult r = Sensepath("demo");
+  const CliRun r = Sensepath("demo");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("potential-single"), std::string::npos);
   EXPECT_NE(r.out.find("length Rt"), std::string::npos);
@@ -77,18 +32,18 @@ TEST_F(Cli, DemoPrintsTableAndWritesSvg) {
 
 TEST_F(Cli, EveryVerbHasHelp) {
   for (const char* verb : {"", "demo", "plan", "planners", "verify"}) {
-    const RunResult r = Sensepath(std::string(verb) + " --help");
+    const CliRun r = Sensepath(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb << r.out;
   }
-  const RunResult p = Sensepath("planners");
+  const CliRun p = Sensepath("planners");
   EXPECT_EQ(p.code, 0);
   EXPECT_NE(p.out.find("max_steps=5000"), std::string::npos) << p.out;
 }
 
 TEST_F(Cli, PlanJsonFollowsSchemaAndVerifies) {
   Write("s.json", kGood);
-  const RunResult r = Sensepath("plan --scenario s.json --planner potential-single --json --svg p.svg");
+  const CliRun r = Sensepath("plan --scenario s.json --planner potential-single --json --svg p.svg");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "sensepath.plan/1");
@@ -108,7 +63,7 @@ TEST_F(Cli, PlanJsonFollowsSchemaAndVerifies) {
   EXPECT_EQ(j["start"]["heading"], 1.2);
   EXPECT_TRUE(fs::exists(dir_ / "p.svg"));
   Write("plan.json", r.out);
-  const RunResult v = Sensepath("verify --scenario s.json --plan plan.json");
+  const CliRun v = Sensepath("verify --scenario s.json --plan plan.json");
   EXPECT_EQ(v.code, 0) << v.out << v.err;
   EXPECT_NE(v.out.find("valid"), std::string::npos);
 
@@ -133,10 +88,10 @@ TEST_F(Cli, ThousandPotentialSinglePlansPassVerify) {
   int checked = 0;
   for (const auto& s : scenarios) {
     Write("s.json", sensepath::ScenarioToJson(s).dump());
-    const RunResult r = Sensepath("plan --scenario s.json --planner potential-single --json");
+    const CliRun r = Sensepath("plan --scenario s.json --planner potential-single --json");
     ASSERT_EQ(r.code, 0) << s.id << r.err;
     Write("p.json", r.out);
-    const RunResult v = Sensepath("verify --scenario s.json --plan p.json");
+    const CliRun v = Sensepath("verify --scenario s.json --plan p.json");
     ASSERT_EQ(v.code, 0) << s.id << v.out;
     ++checked;
   }

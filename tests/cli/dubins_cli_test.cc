@@ -7,50 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/cli.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using sensepath::testing::CliRun;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class DubinsCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sensepath_dubins_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    const char* bin = std::getenv("SENSEPATH_BIN");
-    bin_ = bin ? bin : "build/bin/sensepath";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun Sensepath(const std::string& args, const std::string& input = "") {
-    std::ofstream(dir_ / "in.txt") << input;
-    const std::string cmd = "cd '" + dir_.string() + "' && timeout 120 '" + bin_ + "' " + args +
-                            " > out.txt 2> err.txt < in.txt";
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), Slurp(dir_ / "out.txt"), Slurp(dir_ / "err.txt")};
-  }
-  void ExpectOneLineError(const CliRun& r, const std::string& what) {
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-  }
-
-  fs::path dir_;
-  std::string bin_;
-};
+class DubinsCli : public sensepath::testing::CliTest {};
 
 TEST_F(DubinsCli, WritesLengthAndWordPerLine) {
   const CliRun r = Sensepath("dubins",

@@ -18,6 +18,7 @@
 #include "sensepath/core/scenario.h"
 #include "sensepath/experiments/generate.h"
 #include "sensepath/experiments/results_db.h"
+#include "support/cli.h"
 
 namespace {
 
@@ -25,53 +26,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using sensepath::experiments::ResultsDb;
 using sensepath::experiments::RunRow;
+using sensepath::testing::CliRun;
+using sensepath::testing::Slurp;
 
-struct RunResult {
-  int code;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class ExperimentCli : public ::testing::Test {
+class ExperimentCli : public sensepath::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sensepath_expcli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    const char* bin = std::getenv("SENSEPATH_BIN");
-    bin_ = fs::absolute(bin ? bin : "build/bin/sensepath").string();
-    // The ctest ENVIRONMENT list carries SENSEPATH_BIN only; the source dir is compiled in.
-    const char* src = std::getenv("SENSEPATH_SOURCE");
-    source_ = fs::absolute(src ? src : SENSEPATH_SOURCE_DIR).string();
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-  RunResult Sensepath(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && timeout 120 '" + bin_ + "' " + args +
-                            " > out.txt 2> err.txt < /dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), Slurp(dir_ / "out.txt"), Slurp(dir_ / "err.txt")};
-  }
-  void ExpectOneLineError(const std::string& args, const std::string& what) {
-    const RunResult r = Sensepath(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_NE(r.code, 3) << args << " (internal error)";
-    EXPECT_LT(r.code, 128) << args << " (crashed)";
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
-  }
   // Rows without the columns that depend on timing or host.
   static std::vector<std::string> Stable(const std::string& db_path) {
     ResultsDb db(db_path);
@@ -86,9 +45,6 @@ class ExperimentCli : public ::testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-
-  fs::path dir_;
-  std::string bin_, source_;
 };
 
 TEST_F(ExperimentCli, GenerateSameSeedSameBytes) {
@@ -104,7 +60,7 @@ TEST_F(ExperimentCli, GenerateSameSeedSameBytes) {
   const auto back = sensepath::ReadScenarios((dir_ / "a.jsonl").string());
   ASSERT_EQ(back.size(), 50u);
   EXPECT_EQ(back[0].targets.size(), 4u);
-  const RunResult stdout_run = Sensepath("generate --targets 4 --count 50 --seed 9");
+  const CliRun stdout_run = Sensepath("generate --targets 4 --count 50 --seed 9");
   EXPECT_EQ(stdout_run.out, a);
   EXPECT_NE(Sensepath("generate --targets 4 --count 50 --seed 10").out, a);
   ASSERT_EQ(Sensepath("generate --targets 2 --count 3 --format targets --out t.txt").code, 0);
@@ -129,7 +85,7 @@ TEST_F(ExperimentCli, EveryShippedConfigIsValid) {
   for (const auto& e : fs::recursive_directory_iterator(source_ + "/experiments/configs")) {
     const std::string ext = e.path().extension().string();
     if (ext != ".yaml" && ext != ".json") continue;
-    const RunResult r = Sensepath("experiment '" + e.path().string() + "' --dry-run");
+    const CliRun r = Sensepath("experiment '" + e.path().string() + "' --dry-run");
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
     EXPECT_TRUE(json::accept(r.out)) << r.out;
     ++n;
@@ -139,7 +95,7 @@ TEST_F(ExperimentCli, EveryShippedConfigIsValid) {
 
 TEST_F(ExperimentCli, EveryExperimentVerbHasHelp) {
   for (const char* verb : {"generate", "experiment", "merge", "report"}) {
-    const RunResult r = Sensepath(std::string(verb) + " --help");
+    const CliRun r = Sensepath(std::string(verb) + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb << r.out;
   }
@@ -171,7 +127,7 @@ TEST_F(ExperimentCli, BadConfigsGiveOneLineNamingTheField) {
 
 TEST_F(ExperimentCli, QuickConfigRunsAndResumes) {
   const std::string quick = source_ + "/experiments/configs/quick.yaml";
-  RunResult r = Sensepath("experiment '" + quick + "' --db q.sqlite --jobs 2");
+  CliRun r = Sensepath("experiment '" + quick + "' --db q.sqlite --jobs 2");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("runs done"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("\r"), std::string::npos) << "no progress bar when stderr is a file";
@@ -219,7 +175,7 @@ TEST_F(ExperimentCli, SigkillLosesOnlyRunsInFlightAndResumeEqualsOneRun) {
   const int64_t kept = ResultsDb(db).Count();
   EXPECT_GE(kept, seen);
   EXPECT_LT(kept, 6000) << "the run finished before it was killed; the test proves less";
-  const RunResult r = Sensepath("experiment big.yaml --db killed.sqlite --jobs 2");
+  const CliRun r = Sensepath("experiment big.yaml --db killed.sqlite --jobs 2");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find(std::to_string(kept) + " already"), std::string::npos) << r.err;
   EXPECT_EQ(Stable(db), whole);
@@ -247,11 +203,11 @@ TEST_F(ExperimentCli, ShardsMergeToOneRun) {
   EXPECT_EQ(Stable((dir_ / "serial.sqlite").string()), Stable((dir_ / "all.sqlite").string()))
       << "results do not depend on --jobs";
   for (int k = 1; k <= 3; ++k) {
-    const RunResult r = Sensepath("experiment s.yaml --jobs 1 --shard " + std::to_string(k) +
+    const CliRun r = Sensepath("experiment s.yaml --jobs 1 --shard " + std::to_string(k) +
                                   "/3 --db part" + std::to_string(k) + ".sqlite");
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const RunResult m = Sensepath("merge merged.sqlite part1.sqlite part2.sqlite part3.sqlite");
+  const CliRun m = Sensepath("merge merged.sqlite part1.sqlite part2.sqlite part3.sqlite");
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_NE(m.err.find("72 runs added"), std::string::npos) << m.err;
   EXPECT_EQ(Stable((dir_ / "merged.sqlite").string()), Stable((dir_ / "all.sqlite").string()));
@@ -261,7 +217,7 @@ TEST_F(ExperimentCli, ShardsMergeToOneRun) {
 TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
   Write("s.yaml", kConfig);
   ASSERT_EQ(Sensepath("experiment s.yaml --db r.sqlite").code, 0);
-  RunResult r = Sensepath("report --db r.sqlite");
+  CliRun r = Sensepath("report --db r.sqlite");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("| potential-single | 0.235 | 2 | 6 |"), std::string::npos) << r.out;
   r = Sensepath("report --db r.sqlite --format csv --metric wall_s");

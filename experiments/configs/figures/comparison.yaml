@@ -11,5 +11,6 @@ planners:
   - {name: branch-multi, optional: true}
   - {name: lrta, optional: true}
   - {name: nilrta, optional: true}
+  - {name: optimal, optional: true}  # beyond the thesis: the exact A* over the same tree
 steps_rad: [0.177]
 time_limit_s: 60

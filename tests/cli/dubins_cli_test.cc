@@ -67,4 +67,26 @@ TEST_F(DubinsCli, PlannersPlanVerifyAndRejectBadOptions) {
   ExpectOneLineError(Sensepath(plan + "dubins-bracket --opt order=0,0,1"), "permutation");
 }
 
+TEST_F(DubinsCli, LinkagePlansPassSensepathVerify) {
+  // §2.3: the sensor, not the vehicle, passes over each target; `sensepath verify` re-flies it.
+  std::ofstream(dir_ / "s.json") << R"({"vehicle": {"x": 0, "y": 0, "heading": 1.2},
+    "targets": [[1500, 800], [2100, 1900], [400, 2600]]})";
+  for (const char* planner : {"linkage-global", "linkage-bracket", "linkage-nlopt", "linkage-ipopt"}) {
+    for (const char* offset : {"both", "zero"}) {
+      const CliRun p = Sensepath(std::string("plan --scenario s.json --json --planner ") + planner +
+                                 " --opt offset=" + offset +
+                                 (std::string(planner) == "linkage-global" ? " --opt resolution_deg=20" : ""));
+      ASSERT_EQ(p.code, 0) << planner << p.err;
+      std::ofstream(dir_ / "plan.json") << p.out;
+      const CliRun v = Sensepath("verify --scenario s.json --plan plan.json");
+      EXPECT_EQ(v.code, 0) << planner << " " << offset << v.out << v.err;
+      EXPECT_EQ(nlohmann::json::parse(p.out)["details"]["phi1"].size(), 3u) << planner;
+    }
+  }
+  const std::string plan = "plan --scenario s.json --planner ";
+  ExpectOneLineError(Sensepath(plan + "linkage-bracket --opt offset=sideways"), "offset");
+  ExpectOneLineError(Sensepath(plan + "linkage-bracket --opt standoff=600"), "standoff");
+  ExpectOneLineError(Sensepath(plan + "linkage-global --opt resolution_deg=0.5"), "max_strings");
+}
+
 }  // namespace

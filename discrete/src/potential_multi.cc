@@ -48,30 +48,15 @@ PlanResult PotentialMultiPlanner::DoPlan(const Scenario& scenario, const PlanOpt
                                          Budget& budget) const {
   const TreeModel model(scenario, options.step_rad, TreeShapeFromString(options_.tree),
                         SensingRuleFromString(options_.sensing));
-  PlanResult result;
   std::vector<Move> moves;
   NodeState node = model.Root();
   int degenerate = 0;
   const WalkEnd end = MultiSourceWalk(model, node, options_.special_case, options_.max_steps,
                                       &budget, &moves, &degenerate);
-  if (end == WalkEnd::kStepLimit) {
-    result.status = PlanStatus::kStepLimit;
-    result.message = "step cap of " + std::to_string(options_.max_steps) +
-                     " reached (the multi-source field need not converge, §3.3.2)";
-  } else if (end == WalkEnd::kTimeLimit) {
-    result.status = PlanStatus::kTimeLimit;
-    result.message = "time limit reached before every target was sensed";
-  }
-  result.path = MovesToPath(model, moves);
-  budget.MarkBest();
-  const int steps = static_cast<int>(moves.size());
-  result.stats.iterations = steps;
-  result.stats.nodes_expanded = steps;
-  result.stats.peak_nodes = steps + 1;
-  result.details = {{"steps", steps},
-                    {"degenerate_steps", degenerate},
-                    {"pruned_tree", model.geometry().pruned()},
-                    {"sensing", options_.sensing}};
+  PlanResult result =
+      WalkResult(model, moves, end, options_.max_steps,
+                 " (the multi-source field need not converge, §3.3.2)", options_.sensing, budget);
+  result.details["degenerate_steps"] = degenerate;
   return result;
 }
 

@@ -102,14 +102,20 @@ PlanResult PotentialSinglePlanner::DoPlan(const Scenario& scenario, const PlanOp
                                           Budget& budget) const {
   const TreeModel model(scenario, options.step_rad, TreeShapeFromString(options_.tree),
                         SensingRuleFromString(options_.sensing));
-  PlanResult result;
   std::vector<Move> moves;
   NodeState node = model.Root();
   const WalkEnd end =
       GreedyWalk(model, node, options_.special_case, options_.max_steps, &budget, &moves);
+  return WalkResult(model, moves, end, options_.max_steps, "", options_.sensing, budget);
+}
+
+PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, WalkEnd end,
+                      int max_steps, const std::string& step_note, const std::string& sensing,
+                      Budget& budget) {
+  PlanResult result;
   if (end == WalkEnd::kStepLimit) {
     result.status = PlanStatus::kStepLimit;
-    result.message = "step cap of " + std::to_string(options_.max_steps) + " reached";
+    result.message = "step cap of " + std::to_string(max_steps) + " reached" + step_note;
   } else if (end == WalkEnd::kTimeLimit) {
     result.status = PlanStatus::kTimeLimit;
     result.message = "time limit reached before every target was sensed";
@@ -122,7 +128,7 @@ PlanResult PotentialSinglePlanner::DoPlan(const Scenario& scenario, const PlanOp
   result.stats.peak_nodes = steps + 1;
   result.details = {{"steps", steps},
                     {"pruned_tree", model.geometry().pruned()},
-                    {"sensing", options_.sensing}};
+                    {"sensing", sensing}};
   return result;
 }
 

@@ -46,6 +46,12 @@ enum class WalkEnd { kDone, kStepLimit, kTimeLimit };
 WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, int max_steps,
                    Budget* budget, std::vector<Move>* moves);
 
+/// The result of a potential-field walk (§3.3): the path of `moves`, the status `end` says
+/// (`step_note` explains a step cap), and the step counts and tree facts in stats and details.
+PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, WalkEnd end,
+                      int max_steps, const std::string& step_note, const std::string& sensing,
+                      Budget& budget);
+
 /// The overloaded SingleSource(P, R) of Algorithm 2: greedy steps toward the point `goal` until
 /// it lies inside the footprint, every target is sensed, or `max_steps` were taken.
 void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,

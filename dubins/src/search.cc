@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/core/error.h"
 
 namespace sensepath::dubins {
 
@@ -60,9 +61,18 @@ double Evaluator::operator()(const std::vector<double>& x_in) {
 
 namespace {
 
+void CheckGridSize(int points, int d) {
+  const double total = std::pow(static_cast<double>(points), d);
+  if (total > kMaxGridPoints)
+    throw InputError("a grid of " + std::to_string(points) + " points in each of " +
+                     std::to_string(d) + " variables (" + std::to_string(total) +
+                     " evaluations) is over the limit of 1e8; use a coarser step or fewer variables");
+}
+
 // Evaluates centre + k * step for k in [-half, half] on every coordinate (odometer order).
 void GridAround(Evaluator& eval, const std::vector<double>& centre, int half, double step) {
   const int d = eval.dim();
+  CheckGridSize(2 * half + 1, d);
   std::vector<int> k(d, -half);
   std::vector<double> x(d);
   while (!eval.stopped()) {
@@ -93,6 +103,7 @@ SearchReport GridSearch(Evaluator& eval, int points) {
     eval({});
     return report;
   }
+  CheckGridSize(points, d);
   const SearchBounds& b = eval.bounds();
   std::vector<int> k(d, 0);
   std::vector<double> x(d);

@@ -154,13 +154,19 @@ void PlannerTable(int count) {
               count);
   std::printf("%-24s %10s %10s %12s %10s %8s %8s\n", "planner", "mean Rt", "vs global",
               "mean evals", "mean wall", "<=glob", "usable");
-  for (const auto& e : registry.entries()) {
-    const auto planner = registry.Create(e.name);
+  // Every planner at its defaults (dubins-global first: the reference), then the linkage with
+  // the offset as a variable too (§2.3's "optionally d"), by the method made for many variables.
+  std::vector<std::pair<std::string, sensepath::KeyValues>> rows;
+  for (const auto& e : registry.entries()) rows.push_back({e.name, {}});
+  rows.push_back({"linkage-nlopt", {{"offset", "free"}}});
+  rows.push_back({"linkage-nlopt", {{"offset", "free"}, {"max_evaluations", "20000"}}});
+  for (const auto& [name, opts] : rows) {
+    const auto planner = registry.Create(name, opts);
     double len = 0, ratio = 0, evals = 0, wall = 0;
     int le = 0, usable = 0;
     for (int i = 0; i < count; ++i) {
       const auto r = planner->Plan(scenarios[i]);
-      if (e.name == "dubins-global") global_len[i] = r.length;
+      if (name == "dubins-global") global_len[i] = r.length;
       len += r.length / kRho;
       ratio += r.length / global_len[i];
       evals += static_cast<double>(r.stats.evaluations);
@@ -168,7 +174,9 @@ void PlannerTable(int count) {
       le += r.length <= global_len[i] * (1 + 1e-9);
       usable += r.usable();
     }
-    std::printf("%-24s %10.4f %10.4f %12.0f %9.4fs %8d %8d\n", e.name.c_str(), len / count,
+    std::string label = name;
+    for (const auto& [key, value] : opts) label += " " + key + "=" + value;
+    std::printf("%-24s %10.4f %10.4f %12.0f %9.4fs %8d %8d\n", label.c_str(), len / count,
                 ratio / count, evals / count, wall / count, le, usable);
   }
 }

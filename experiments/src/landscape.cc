@@ -10,17 +10,32 @@
 
 namespace sensepath::experiments {
 
-int LandscapeDimension(const Scenario& scenario, const std::string& param) {
+namespace {
+
+linkage::LinkageProblem LinkageLandscapeProblem(const Scenario& scenario, const KeyValues& options) {
+  linkage::GeometryOptions g;
+  OptionSet set;
+  g.Declare(set);
+  set.Apply(options, "linkage");
+  std::string error;
+  if (!g.IsValid(&error)) throw InputError("linkage: " + error);
+  return g.Problem(scenario);
+}
+
+}  // namespace
+
+int LandscapeDimension(const Scenario& scenario, const std::string& param, const KeyValues& linkage) {
   const int n = static_cast<int>(scenario.targets.size());
+  if (param == "linkage") return LinkageLandscapeProblem(scenario, linkage).dim();
+  if (!linkage.empty()) throw InputError("--opt applies to --param linkage only");
   if (param == "dubins") return n - 1;
   if (param == "dubins-reduced") return n >= 2 ? 1 : 0;
-  if (param == "linkage") return n;
   throw InputError("--param must be dubins, dubins-reduced or linkage, not '" + param + "'");
 }
 
 dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& r) {
   const int n = static_cast<int>(scenario.targets.size());
-  const int dim = LandscapeDimension(scenario, r.param);
+  const int dim = LandscapeDimension(scenario, r.param, r.linkage);
   if (dim == 0) throw InputError("the " + r.param + " parameterization has no free variable here");
   std::vector<int> order = r.order;
   if (order.empty()) {
@@ -34,20 +49,11 @@ dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequ
   std::vector<double> base = r.base.empty() ? std::vector<double>(dim, 0.0) : r.base;
   if (static_cast<int>(base.size()) != dim)
     throw InputError("--base needs " + std::to_string(dim) + " values");
-  dubins::Objective f;
-  if (r.param == "linkage") {
-    linkage::GeometryOptions g;
-    OptionSet set;
-    g.Declare(set);
-    set.Apply(r.linkage, "linkage");
-    std::string error;
-    if (!g.IsValid(&error)) throw InputError("linkage: " + error);
-    f = linkage::LinkageObjective(g.Problem(scenario), order);
-  } else {
-    if (!r.linkage.empty()) throw InputError("--opt applies to --param linkage only");
-    f = dubins::HeadingObjective(dubins::StringProblem::From(scenario), order,
-                                 r.param == "dubins-reduced");
-  }
+  const dubins::Objective f =
+      r.param == "linkage"
+          ? linkage::LinkageObjective(LinkageLandscapeProblem(scenario, r.linkage), order)
+          : dubins::HeadingObjective(dubins::StringProblem::From(scenario), order,
+                                     r.param == "dubins-reduced");
   return dubins::EvaluateLandscape(f, base, r.dim0, r.points, r.dim1, r.dim1 >= 0 ? r.points : 0,
                                    0.0, kTwoPi);
 }

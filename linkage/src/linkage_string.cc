@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sensepath/core/error.h"
 
 namespace sensepath::linkage {
 
-std::vector<SensorPoint> SensorPoints(const Footprint& f, double standoff, const std::string& mode) {
+OffsetRange OffsetRangeAt(const Footprint& f, double standoff) {
   if (!std::isfinite(standoff)) throw InputError("standoff must be finite");
-  // The footprint's extent along the body line x = standoff: [y_lo, y_hi].
   double y_lo = -std::numeric_limits<double>::infinity(), y_hi = -y_lo;
   const auto& n = f.normals();
   const auto& c = f.offsets();
@@ -26,6 +26,12 @@ std::vector<SensorPoint> SensorPoints(const Footprint& f, double standoff, const
   }
   if (y_lo > y_hi + 1e-9)
     throw InputError("standoff " + std::to_string(standoff) + " lies outside the footprint");
+  return {y_lo, std::max(y_lo, y_hi)};
+}
+
+std::vector<SensorPoint> SensorPoints(const Footprint& f, double standoff, const std::string& mode) {
+  const OffsetRange range = OffsetRangeAt(f, standoff);
+  const double y_lo = range.lo, y_hi = range.hi;
   auto inside = [&](double d) {
     if (d < y_lo - 1e-9 || d > y_hi + 1e-9)
       throw InputError("offset " + std::to_string(d) + " lies outside the footprint at standoff " +
@@ -60,12 +66,34 @@ Path LinkageString::ToPath(const Pose& start, double turn_radius) const {
   return path;
 }
 
+namespace {
+
+// Segment k of the string from `pose`, under x (see LinkageProblem::free_offset).
+LinkageSegment Segment(const LinkageProblem& p, int k, int target, const Pose& pose,
+                       const std::vector<double>& x) {
+  if (!p.free_offset)
+    return BestLinkage(pose, p.targets[target], x[k], p.sensors, p.turn_radius, p.fix);
+  const OffsetRange& r = *p.free_offset;
+  const double d = 0.5 * (r.lo + r.hi) + 0.5 * (r.hi - r.lo) * std::sin(x[p.size() + k]);
+  return BestLinkage(pose, p.targets[target], x[k], {SensorPoint{p.sensors[0].standoff, d}},
+                     p.turn_radius, p.fix);
+}
+
+void CheckSizes(const LinkageProblem& p, const std::vector<int>& order, const std::vector<double>& x) {
+  if (static_cast<int>(order.size()) != p.size() || static_cast<int>(x.size()) != p.dim())
+    throw InputError("linkage string: " + std::to_string(p.size()) + " targets need an order of " +
+                     std::to_string(p.size()) + " and " + std::to_string(p.dim()) + " variables");
+}
+
+}  // namespace
+
 LinkageString BuildLinkageString(const LinkageProblem& p, const std::vector<int>& order,
-                                 const std::vector<double>& phi) {
+                                 const std::vector<double>& x) {
+  CheckSizes(p, order, x);
   LinkageString out;
   Pose pose = p.start;
-  for (size_t k = 0; k < order.size(); ++k) {
-    out.segments.push_back(BestLinkage(pose, p.targets[order[k]], phi[k], p.sensors, p.turn_radius, p.fix));
+  for (int k = 0; k < p.size(); ++k) {
+    out.segments.push_back(Segment(p, k, order[k], pose, x));
     out.length += out.segments.back().length();
     pose = out.segments.back().end;
   }
@@ -73,11 +101,12 @@ LinkageString BuildLinkageString(const LinkageProblem& p, const std::vector<int>
 }
 
 double LinkageStringLength(const LinkageProblem& p, const std::vector<int>& order,
-                           const std::vector<double>& phi) {
+                           const std::vector<double>& x) {
+  CheckSizes(p, order, x);
   double total = 0.0;
   Pose pose = p.start;
-  for (size_t k = 0; k < order.size(); ++k) {
-    const LinkageSegment s = BestLinkage(pose, p.targets[order[k]], phi[k], p.sensors, p.turn_radius, p.fix);
+  for (int k = 0; k < p.size(); ++k) {
+    const LinkageSegment s = Segment(p, k, order[k], pose, x);
     total += s.length();
     pose = s.end;
   }
@@ -86,8 +115,8 @@ double LinkageStringLength(const LinkageProblem& p, const std::vector<int>& orde
 
 std::function<double(const std::vector<double>&)> LinkageObjective(LinkageProblem problem,
                                                                    std::vector<int> order) {
-  return [problem = std::move(problem), order = std::move(order)](const std::vector<double>& phi) {
-    return LinkageStringLength(problem, order, phi);
+  return [problem = std::move(problem), order = std::move(order)](const std::vector<double>& x) {
+    return LinkageStringLength(problem, order, x);
   };
 }
 

@@ -10,16 +10,20 @@ namespace sensepath::linkage {
 
 void GeometryOptions::Declare(OptionSet& set) {
   set.Add("standoff", &standoff, "sensor standoff s: target sensed this far ahead", 0.0);
-  set.Add("offset", &offset, "sensor offset d: both, plus, minus, zero or a number (left positive)");
+  set.Add("offset", &offset,
+          "sensor offset d: both, plus, minus, zero, a number (left positive), or free (a search "
+          "variable per segment)");
   set.Add("breakage", &breakage, "fix of a broken linkage", {"lengthen", "other_turn"});
 }
 
 bool GeometryOptions::IsValid(std::string* error) const {
-  if (offset == "both" || offset == "plus" || offset == "minus" || offset == "zero") return true;
+  if (offset == "both" || offset == "plus" || offset == "minus" || offset == "zero" ||
+      offset == "free")
+    return true;
   char* end = nullptr;
   const double d = std::strtod(offset.c_str(), &end);
   if (!offset.empty() && *end == '\0' && std::isfinite(d)) return true;
-  *error = "offset must be both, plus, minus, zero or a number, not '" + offset + "'";
+  *error = "offset must be both, plus, minus, zero, free or a number, not '" + offset + "'";
   return false;
 }
 
@@ -28,13 +32,18 @@ LinkageProblem GeometryOptions::Problem(const Scenario& scenario) const {
   p.start = scenario.start;
   p.targets = scenario.targets;
   p.turn_radius = scenario.vehicle.turn_radius;
-  p.sensors = SensorPoints(scenario.sensor, standoff, offset);
+  if (offset == "free") {
+    p.free_offset = OffsetRangeAt(scenario.sensor, standoff);
+    p.sensors = {SensorPoint{standoff, 0.0}};
+  } else {
+    p.sensors = SensorPoints(scenario.sensor, standoff, offset);
+  }
   p.fix = BreakageFixFromString(breakage);
   return p;
 }
 
 void GridOptions::Declare(OptionSet& set) {
-  set.Add("resolution_deg", &resolution_deg, "phi1 grid step in degrees (p = 360 / step)", 1e-3, 360.0);
+  set.Add("resolution_deg", &resolution_deg, "grid step per variable in degrees (p = 360 / step)", 1e-3, 360.0);
   set.Add("max_strings", &max_strings, "refuse grids of more strings than this (n! p^n)", 1.0);
   set.Add("order", &order, "fixed target order, e.g. 2,0,1 (empty: all n! orders)");
 }
@@ -65,14 +74,14 @@ PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
   const auto orders = dubins::OrdersToSearch(options_.order, n);
   if constexpr (std::is_same_v<SearchOptionsT, GridOptions>) {
     const double p = std::max(1.0, std::round(360.0 / options_.resolution_deg));
-    const double strings = static_cast<double>(orders.size()) * std::pow(p, n);
+    const double strings = static_cast<double>(orders.size()) * std::pow(p, problem.dim());
     if (strings > options_.max_strings)
       throw InputError(name() + ": the grid would evaluate " + std::to_string(strings) +
                        " strings (more than max_strings); raise resolution_deg or fix the order");
   }
   dubins::Parameterization param;
-  param.dim = n;
-  param.variables = "phi1";
+  param.dim = problem.dim();
+  param.variables = problem.free_offset ? "phi1_theta" : "phi1";
   param.objective = [&](const std::vector<int>& order) { return LinkageObjective(problem, order); };
   param.path = [&](const std::vector<int>& order, const std::vector<double>& phi) {
     return BuildLinkageString(problem, order, phi).ToPath(problem.start, problem.turn_radius);

@@ -83,7 +83,14 @@ TEST_F(DubinsCli, LinkagePlansPassSensepathVerify) {
       EXPECT_EQ(nlohmann::json::parse(p.out)["details"]["phi1"].size(), 3u) << planner;
     }
   }
+  // The offset as a search variable too (2n variables), by the planner made for many variables.
+  const CliRun f = Sensepath("plan --scenario s.json --json --planner linkage-nlopt --opt offset=free");
+  ASSERT_EQ(f.code, 0) << f.err;
+  std::ofstream(dir_ / "plan.json") << f.out;
+  EXPECT_EQ(Sensepath("verify --scenario s.json --plan plan.json").code, 0);
+  EXPECT_EQ(nlohmann::json::parse(f.out)["details"]["phi1_theta"].size(), 6u);
   const std::string plan = "plan --scenario s.json --planner ";
+  ExpectOneLineError(Sensepath(plan + "linkage-bracket --opt offset=free"), "over the limit");
   ExpectOneLineError(Sensepath(plan + "linkage-bracket --opt offset=sideways"), "offset");
   ExpectOneLineError(Sensepath(plan + "linkage-bracket --opt standoff=600"), "standoff");
   ExpectOneLineError(Sensepath(plan + "linkage-global --opt resolution_deg=0.5"), "max_strings");

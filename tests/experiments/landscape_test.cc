@@ -44,6 +44,21 @@ TEST(Landscape, LinkageGridMatchesTheObjective) {
   p.sensors = linkage::SensorPoints(s.sensor, 0, "both");
   EXPECT_NEAR(l.value(3, 7), linkage::LinkageStringLength(p, {0, 1}, {l.axis0[3], l.axis1[7]}), 1e-9);
   EXPECT_EQ(LandscapeDimension(s, "dubins"), 1);
+  EXPECT_EQ(LandscapeDimension(s, "linkage"), 2);
+  // A free offset adds one variable per segment; sweep the offset angle of segment two.
+  EXPECT_EQ(LandscapeDimension(s, "linkage", {{"offset", "free"}}), 4);
+  LandscapeRequest rf = r;
+  rf.linkage = {{"offset", "free"}};
+  rf.dim0 = 3;
+  rf.dim1 = -1;
+  rf.base = {l.axis0[3], l.axis1[7], 0.5 * kPi, 0.0};
+  const auto lf = ComputeLandscape(s, rf);
+  ASSERT_EQ(lf.values.size(), 12u);
+  p.free_offset = linkage::OffsetRangeAt(s.sensor, 0);
+  for (int i = 0; i < 12; ++i)
+    EXPECT_NEAR(lf.values[i],
+                linkage::LinkageStringLength(p, {0, 1}, {l.axis0[3], l.axis1[7], 0.5 * kPi, lf.axis0[i]}),
+                1e-9);
   r.param = "dubins";
   r.dim1 = 1;  // dubins has a single free heading with two targets
   EXPECT_THROW(ComputeLandscape(s, r), InputError);

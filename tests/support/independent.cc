@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/scenarios.h"
 
@@ -10,22 +13,33 @@ std::string IndependentCheck(const Scenario& scenario, const PlanResult& plan) {
   for (const Segment& s : plan.path.segments()) sum += s.length;
   if (std::abs(sum - plan.length) > 1e-6 * std::max(1.0, sum)) return "length is not the segments' sum";
   std::vector<bool> seen(scenario.targets.size(), false);
-  auto look = [&](double x, double y, double heading) {
+  auto look = [&](double x, double y, double heading, double tolerance) {
     const double c = std::cos(heading), s = std::sin(heading);
     for (size_t i = 0; i < scenario.targets.size(); ++i) {
       const double dx = scenario.targets[i].x() - x, dy = scenario.targets[i].y() - y;
-      if (scenario.sensor.Contains({c * dx + s * dy, -s * dx + c * dy}, 1e-6)) seen[i] = true;
+      if (scenario.sensor.Contains({c * dx + s * dy, -s * dx + c * dy}, tolerance)) seen[i] = true;
     }
   };
-  // Own integration of the kinematics: centre-of-turn form, not the chord form of core.
+  // Own integration of the kinematics: centre-of-turn form, not the chord form of core. Poses
+  // every foot of arc, and also at the arc length where the plan says each target is first
+  // sensed: a target that only grazes the footprint's edge (the linkage at the largest offset
+  // with no final straight, §2.3) is inside at that one instant, which 1 ft samples can miss.
+  // The claimed point is where the plan's own check first came within 1e-6 ft of the edge, so
+  // it is re-checked with 1e-5 ft (rounding of the re-flown pose); samples keep 1e-6 ft.
+  constexpr double kSampleTolerance = 1e-6, kClaimTolerance = 1e-5;
   double x = plan.path.start().x, y = plan.path.start().y, h = plan.path.start().heading;
   const double r = plan.path.turn_radius();
-  look(x, y, h);
+  look(x, y, h, kSampleTolerance);
+  double at = 0.0;  // arc length at the segment's start
   for (const Segment& seg : plan.path.segments()) {
     const int n = std::max(1, static_cast<int>(std::ceil(seg.length)));
+    std::vector<std::pair<double, double>> samples;  // (arc length into the segment, tolerance)
+    for (int k = 1; k <= n; ++k) samples.emplace_back(seg.length * k / n, kSampleTolerance);
+    for (const Visit& v : plan.visits)
+      if (v.s >= at && v.s < at + seg.length) samples.emplace_back(v.s - at, kClaimTolerance);
+    std::sort(samples.begin(), samples.end());  // the last, seg.length, leaves x, y, h at the end
     const double x0 = x, y0 = y, h0 = h;
-    for (int k = 1; k <= n; ++k) {
-      const double s = seg.length * k / n;
+    for (const auto& [s, tolerance] : samples) {
       if (seg.kind == SegmentKind::kStraight) {
         x = x0 + s * std::cos(h0), y = y0 + s * std::sin(h0), h = h0;
       } else {
@@ -34,8 +48,9 @@ std::string IndependentCheck(const Scenario& scenario, const PlanResult& plan) {
         h = h0 + sg * s / r;
         x = cx + sg * r * std::sin(h), y = cy - sg * r * std::cos(h);
       }
-      look(x, y, h);
+      look(x, y, h, tolerance);
     }
+    at += seg.length;
   }
   for (size_t i = 0; i < seen.size(); ++i)
     if (!seen[i]) return "target " + std::to_string(i) + " never inside the footprint";

@@ -67,8 +67,14 @@ struct SearchReport {
   nlohmann::json details = nlohmann::json::object();
 };
 
+/// The most points any one grid of these methods evaluates (the full grid, a bracketing
+/// method's coarse grid and each of its refinement grids). A grid in many variables (the linkage
+/// with a free offset has 2n) grows as points^d; past this it is refused with an InputError
+/// rather than run for hours.
+inline constexpr double kMaxGridPoints = 1e8;
+
 /// Full grid of `points` per coordinate over the bounds (points^d evaluations), the best
-/// becomes the evaluator's best.
+/// becomes the evaluator's best. Throws InputError past kMaxGridPoints.
 SearchReport GridSearch(Evaluator& eval, int points);
 
 /// §2.2.2, Fig. 2.4: a coarse grid of step `initial_step`, then repeatedly a grid of step

@@ -23,8 +23,10 @@ struct LandscapeRequest {
 
 /// The grid; throws InputError naming a bad field (unknown param, dims out of range, ...).
 dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& request);
-/// The free variables of the parameterization for `scenario` (n - 1, 1 or n).
-int LandscapeDimension(const Scenario& scenario, const std::string& param);
+/// The free variables of the parameterization for `scenario` (n - 1, 1, or n; 2n for linkage
+/// with offset=free among `linkage`). Throws InputError on a bad param or linkage option.
+int LandscapeDimension(const Scenario& scenario, const std::string& param,
+                       const KeyValues& linkage = {});
 
 /// Ruggedness along every grid line (the rows and, in 2-D, the columns): a jump is a step of the
 /// length between neighbouring grid points larger than `jump_rt_per_rad` turning radii per

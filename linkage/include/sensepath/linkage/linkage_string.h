@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,17 @@ namespace sensepath::linkage {
 /// The sensor points a segment may use: standoff `standoff` and offset chosen by `mode`:
 /// "both" (plus or minus the largest offset the footprint allows at that standoff, the thesis's
 /// default [6]), "plus", "minus", "zero", or a number (the offset itself). Throws InputError when
-/// the point lies outside the footprint or the mode is malformed.
+/// the point lies outside the footprint or the mode is malformed. ("free" is not a set of points:
+/// see OffsetRange.)
 std::vector<SensorPoint> SensorPoints(const Footprint& footprint, double standoff,
                                       const std::string& mode);
+
+/// The offsets [lo, hi] the footprint allows at `standoff` (its extent along the line x =
+/// standoff of the body frame). Throws InputError when the standoff lies outside the footprint.
+struct OffsetRange {
+  double lo = 0.0, hi = 0.0;
+};
+OffsetRange OffsetRangeAt(const Footprint& footprint, double standoff);
 
 BreakageFix BreakageFixFromString(const std::string& name);  // "lengthen" | "other_turn"
 
@@ -31,8 +40,15 @@ struct LinkageProblem {
   double turn_radius = 1.0;
   std::vector<SensorPoint> sensors{SensorPoint{}};
   BreakageFix fix = BreakageFix::kLengthen;
+  /// Set: the offset of segment k is a variable, d_k = mid + half sin(theta_k) over this range
+  /// at the standoff sensors[0].standoff. theta is periodic like phi1, so the searches' [0, 2 pi)
+  /// bounds hold unchanged and no search needs a new kind of bound; both ends of the range are
+  /// reached (theta = pi/2 and 3 pi/2).
+  std::optional<OffsetRange> free_offset;
 
   int size() const { return static_cast<int>(targets.size()); }
+  /// Number of free variables: phi1_1..phi1_n, then theta_1..theta_n with a free offset.
+  int dim() const { return size() * (free_offset ? 2 : 1); }
 };
 
 struct LinkageString {
@@ -41,13 +57,14 @@ struct LinkageString {
   Path ToPath(const Pose& start, double turn_radius) const;
 };
 
-/// Segments through targets[order[k]] with phi1 = phi[k] (phi.size() == order.size()).
+/// Segments through targets[order[k]] with phi1 = x[k] (and theta = x[n + k] with a free
+/// offset); x.size() == problem.dim(), order.size() == problem.size().
 LinkageString BuildLinkageString(const LinkageProblem& problem, const std::vector<int>& order,
-                                 const std::vector<double>& phi);
+                                 const std::vector<double>& x);
 double LinkageStringLength(const LinkageProblem& problem, const std::vector<int>& order,
-                           const std::vector<double>& phi);
+                           const std::vector<double>& x);
 
-/// f(phi_1..phi_n) = string length for one order, for the search methods and landscapes.
+/// f(x) = string length for one order, for the search methods and landscapes.
 std::function<double(const std::vector<double>&)> LinkageObjective(LinkageProblem problem,
                                                                    std::vector<int> order);
 

@@ -4,7 +4,8 @@
 // (dubins::SearchOrders) through the linkage parameterization, with the same options vocabulary
 // as their dubins twins plus the linkage's own geometry options.
 //
-//   linkage-global   a grid of `resolution_deg` per phi1, all orders: n! p^n strings
+//   linkage-global   a grid of `resolution_deg` per variable, all orders: n! p^n strings
+//                    (n! p^2n with offset=free)
 //   linkage-bracket  bracketing search (§2.2.2, Fig. 2.4)
 //   linkage-nlopt    any NLopt algorithm by name, then a local polish (§2.2.4)
 //   linkage-ipopt    Ipopt with finite-difference gradients (§2.2.4)
@@ -21,7 +22,9 @@ namespace sensepath::linkage {
 /// The linkage geometry every linkage planner takes (§2.3, Fig. 2.8).
 struct GeometryOptions {
   double standoff = 0.0;          ///< s: how far ahead of the vehicle the target is sensed
-  std::string offset = "both";    ///< d: both (+- the largest), plus, minus, zero, or a number
+  /// d: both (+- the largest), plus, minus, zero, a number, or free (one more variable per
+  /// segment, LinkageProblem::free_offset: the thesis's "optionally d")
+  std::string offset = "both";
   std::string breakage = "lengthen";  ///< lengthen | other_turn (§2.3's two fixes)
 
   void Declare(OptionSet& set);
@@ -32,7 +35,7 @@ struct GeometryOptions {
 
 /// The brute-force grid over every phi1 (the linkage twin of dubins-global, §2.2.1).
 struct GridOptions {
-  double resolution_deg = 10.0;  ///< p = 360 / resolution_deg values per phi1
+  double resolution_deg = 10.0;  ///< p = 360 / resolution_deg values per variable
   double max_strings = 2e7;      ///< refuse grids larger than this (n! p^n strings)
   std::string order;             ///< "" = all n! orders
 

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "sensepath/core/angle.h"
 
@@ -32,19 +35,6 @@ inline double Mod2Pi(double a) {
 }
 
 inline double Cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-
-// True when direction v lies on the counter-clockwise arc from unit u to unit w whose angle is
-// m in [0, 2*pi). Then a turn-straight-turn of the same turn sense turns m in total; otherwise
-// it turns m + 2*pi. On the boundary (within kArcSlack) the answer is "inside", the smaller.
-inline bool InCcwArc(double ux, double uy, double wx, double wy, double vx, double vy, double m) {
-  // Bitwise, not short-circuit: these outcomes are unpredictable and a branch would mispredict.
-  const bool after_u = Cross(ux, uy, vx, vy) >= -kArcSlack;
-  const bool before_w = Cross(vx, vy, wx, wy) >= -kArcSlack;
-  // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
-  const bool ahead = vx * (ux + wx) + vy * (uy + wy) >= -kArcSlack;
-  const bool small = m <= kPi;
-  return (small & after_u & before_w & ahead) | ((!small) & (after_u | before_w));
-}
 
 // The geometry shared by every word, in units of rho, in the world frame (the thesis's
 // rotation into the start frame, §1.2.2, is not needed: every formula below is invariant).
@@ -81,46 +71,6 @@ inline void CentresRL(const Frame& f, double& vx, double& vy) {
 // Angle of b measured from a, in [0, 2*pi), snapped (see Mod2Pi).
 inline double AngleFrom(double ax, double ay, double bx, double by) {
   return Mod2Pi(std::atan2(Cross(ax, ay, bx, by), ax * bx + ay * by));
-}
-
-// The half of the angle of z = (zc, zs), |z| = norm, as an unnormalised vector whose angle is
-// in [0, pi) (the angle of z taken in [0, 2*pi), snapped as Mod2Pi). Half-angle identities:
-// tan(a/2) = zs / (|z| + zc) = (|z| - zc) / zs; each is used where it is well conditioned.
-inline void HalfAngle(double zc, double zs, double norm, double& hx, double& hy) {
-  if (zc >= 0.0) {
-    if (zs >= -kLoopSnap * norm) {
-      hx = norm + zc;
-      hy = zs > 0.0 ? zs : 0.0;
-    } else {
-      hx = -(norm + zc);
-      hy = -zs;
-    }
-  } else {
-    hx = zs;
-    hy = norm - zc;
-  }
-}
-
-// A lower bound on the angle of z = (zc, zs) in [0, 2*pi) (snapped as Mod2Pi), times |z| = norm,
-// with no inverse trigonometry and no division: for x = zc / norm, acos(x) >= (pi/2)(1 - x) on
-// [0, 1] (concave, above its chord) and acos(x) >= pi/2 - x on [-1, 0] (convex, above its
-// tangent); an angle past pi is at least pi.
-inline double ScaledAngleLowerBound(double zc, double zs, double norm) {
-  const double chord = 0.5 * kPi * (norm - zc), tangent = 0.5 * kPi * norm - zc;
-  const double upper = zc >= 0.0 ? chord : tangent;
-  return zs >= -kLoopSnap * norm ? upper : kPi * norm;
-}
-
-// t + q for a mixed CSC word with straight direction e (|e| = norm): t is the angle from a to e
-// (sense sa) and q from b to e (sense sb), each in [0, 2*pi). One atan2 for both: the two half
-// angles are multiplied as complex numbers, their sum is in [0, 2*pi).
-inline double TurnSum(double zt_c, double zt_s, double zq_c, double zq_s, double norm) {
-  double ax, ay, bx, by;
-  HalfAngle(zt_c, zt_s, norm, ax, ay);
-  HalfAngle(zq_c, zq_s, norm, bx, by);
-  double half = std::atan2(ax * by + ay * bx, ax * bx - ay * by);
-  if (half < 0.0) half += kTwoPi;
-  return 2.0 * half;
 }
 
 DubinsPath Infeasible(Word w, double rho) {
@@ -201,156 +151,196 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
   return Infeasible(word, rho);
 }
 
-// A mixed CSC word (LSR or RSL) before its one atan2: the straight p, the direction e of the
-// straight and the two vectors whose angles are the turns, and a lower bound on its length.
-struct Mixed {
-  bool candidate = false;
-  double p = 0.0, norm = 0.0;
-  double tc = 0.0, ts = 0.0, qc = 0.0, qs = 0.0;
-  double Length() const { return p + TurnSum(tc, ts, qc, qs, norm); }
-  /// The cheap bounds say the word may still beat `best`.
-  bool MayBeat(double best, double min_turn) const {
-    const double room = best - p;
-    return candidate & (room > min_turn) &
-           (ScaledAngleLowerBound(tc, ts, norm) + ScaledAngleLowerBound(qc, qs, norm) < room * norm);
-  }
-};
+// ---- The fast kernel ----
+// The six words come in mirror pairs (LSL/RSR, LSR/RSL, RLR/LRL) whose formulas differ only in
+// signs, so each pair is computed at once, one word per lane of a two-double SIMD vector (GCC's
+// vector extension; SSE2 on x86-64): a pair costs about one word's latency, and no branch picks
+// between two unpredictable outcomes. `sg` is +1 in lane 0 and -1 in lane 1.
+typedef double V2 __attribute__((vector_size(16)));
+typedef int64_t M2 __attribute__((vector_size(16)));  // lane masks: -1 true, 0 false
 
-// LSR: V = e (p - 2i); t from the start heading to e, q from the goal heading to e (both turns
-// measured toward e). RSL: V = e (p + 2i); the turns measured from e. `min_turn` is a lower
-// bound on t + q from the heading change alone (t - q is the heading change).
-inline Mixed MakeMixed(const Frame& f, bool lsr, double min_turn, double best) {
-  Mixed m;
-  double vx, vy;
-  if (lsr) {
-    CentresLR(f, vx, vy);
-  } else {
-    CentresRL(f, vx, vy);
-  }
-  const double l2 = vx * vx + vy * vy;
+inline V2 Splat(double a) { return V2{a, a}; }
+inline V2 Sqrt(V2 x) {
+#if defined(__SSE2__)
+  return _mm_sqrt_pd(x);
+#else
+  return V2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+inline V2 Abs(V2 x) { return x < 0.0 ? -x : x; }
+inline V2 Mod2Pi(V2 a) { return V2{Mod2Pi(a[0]), Mod2Pi(a[1])}; }
+inline bool Any(M2 m) { return (m[0] | m[1]) != 0; }
+inline V2 Swap(V2 a) { return V2{a[1], a[0]}; }
+constexpr V2 kSigns = {1.0, -1.0};
+
+// True (per lane) when direction v lies on the counter-clockwise arc from unit u to unit w whose
+// angle is m in [0, 2*pi). Then a turn-straight-turn of the same turn sense turns m in total;
+// otherwise it turns m + 2*pi. On the boundary (within kArcSlack) the answer is "inside", the
+// smaller.
+inline M2 InCcwArc(V2 ux, V2 uy, V2 wx, V2 wy, V2 vx, V2 vy, V2 m) {
+  const M2 after_u = ux * vy - uy * vx >= -kArcSlack;
+  const M2 before_w = vx * wy - vy * wx >= -kArcSlack;
+  // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
+  const M2 ahead = vx * (ux + wx) + vy * (uy + wy) >= -kArcSlack;
+  const M2 small = m <= kPi;
+  return (small & after_u & before_w & ahead) | (~small & (after_u | before_w));
+}
+
+// atan2(y, x) in (-pi, pi] per lane to within about 1 ulp, without libm's call and branches:
+// the ratio t = min/max of |x|, |y| is reduced by the nearest c = k/16 with
+// atan(t) = atan(c) + atan((t - c) / (1 + t c)), done as one division of the unreduced
+// numbers; |u| <= 1/32, so Taylor terms to u^11 leave a truncation below 1e-19 relative.
+// Lanes with (x, y) = 0 or non-finite give garbage, never undefined behaviour (the index is
+// clamped); callers mask them.
+inline V2 Atan2(V2 y, V2 x) {
+  static constexpr double kAtanK16[17] = {
+      0.0, 0.06241880999595735, 0.12435499454676144, 0.18534794999569476, 0.24497866312686414,
+      0.30288486837497142, 0.35877067027057225, 0.41241044159738732, 0.46364760900080609,
+      0.51238946031073773, 0.55859931534356244, 0.60228734613496415, 0.64350110879328437,
+      0.68231655487474807, 0.71882999962162453, 0.75315128096219441, 0.78539816339744828};
+  const V2 ax = Abs(x), ay = Abs(y);
+  const M2 steep = ay > ax;
+  const V2 num = steep ? ax : ay, den = steep ? ay : ax;
+  const V2 t = num / den * 16.0 + 0.5;
+  auto index = [](double v) { return v >= 0.0 && v < 17.0 ? static_cast<int>(v) : 0; };
+  const int k0 = index(t[0]), k1 = index(t[1]);
+  const V2 c = V2{static_cast<double>(k0), static_cast<double>(k1)} * (1.0 / 16.0);
+  const V2 u = (num - c * den) / (den + c * num);
+  const V2 u2 = u * u;
+  V2 r = V2{kAtanK16[k0], kAtanK16[k1]} +
+         (u + u * u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 +
+                                                                      u2 * (-1.0 / 11))))));
+  r = steep ? 0.5 * kPi - r : r;
+  r = x < 0.0 ? kPi - r : r;
+  return y < 0.0 ? -r : r;
+}
+
+// The half of the angle of z = (zc, zs), |z| = norm, as an unnormalised vector whose angle is
+// in [0, pi) (the angle of z taken in [0, 2*pi), snapped as Mod2Pi). Half-angle identities:
+// tan(a/2) = zs / (|z| + zc) = (|z| - zc) / zs; each is used where it is well conditioned.
+inline void HalfAngle(V2 zc, V2 zs, V2 norm, V2& hx, V2& hy) {
+  const M2 right = zc >= 0.0, upper = zs >= -kLoopSnap * norm;
+  hx = right ? (upper ? norm + zc : -(norm + zc)) : zs;
+  hy = right ? (upper ? (zs > 0.0 ? zs : 0.0) : -zs) : norm - zc;
+}
+
+// A lower bound on the angle of z = (zc, zs) in [0, 2*pi) (snapped as Mod2Pi), times |z| = norm,
+// with no inverse trigonometry and no division: for x = zc / norm, acos(x) >= (pi/2)(1 - x) on
+// [0, 1] (concave, above its chord) and acos(x) >= pi/2 - x on [-1, 0] (convex, above its
+// tangent); an angle past pi is at least pi.
+inline V2 ScaledAngleLowerBound(V2 zc, V2 zs, V2 norm) {
+  const V2 chord = 0.5 * kPi * (norm - zc), tangent = 0.5 * kPi * norm - zc;
+  const V2 upper = zc >= 0.0 ? chord : tangent;
+  return zs >= -kLoopSnap * norm ? upper : kPi * norm;
+}
+
+// LSR (lane 0) and RSL (lane 1), +infinity where the word cannot beat `best`. LSR:
+// V = e (p - 2i) with e the straight's direction, t from the start heading to e and q from the
+// goal heading to e; RSL: V = e (p + 2i), both turns measured from e. `min_turn` is a lower
+// bound on t + q from the heading change alone (t - q is the heading change). The turns are
+// bounded without inverse trigonometry first; t + q takes one atan2: the two half angles
+// multiplied as complex numbers, their sum in [0, 2*pi).
+inline V2 MixedLengths(const Frame& f, double min_turn, double best) {
+  // Summed in the order of CentresLR/RL, so that the rounding is Segments()' own.
+  const V2 vx = (f.X + kSigns * f.s1) + kSigns * f.s0, vy = (f.Y - kSigns * f.c1) - kSigns * f.c0;
+  const V2 l2 = vx * vx + vy * vy;
   // Infeasible, or p + min_turn >= best already (tested on squares, before the square root).
   const double slack = best - min_turn;
-  if (l2 < 4.0 || slack <= 0.0 || l2 - 4.0 >= slack * slack) return m;
-  m.candidate = true;
-  m.p = std::sqrt(l2 - 4.0);
-  m.norm = l2;  // |e| = |V| |p +- 2i| = |V|^2
-  double ex, ey;
-  if (lsr) {
-    ex = vx * m.p - 2.0 * vy;
-    ey = 2.0 * vx + vy * m.p;
-    m.tc = f.c0 * ex + f.s0 * ey;
-    m.ts = Cross(f.c0, f.s0, ex, ey);
-    m.qc = f.c1 * ex + f.s1 * ey;
-    m.qs = Cross(f.c1, f.s1, ex, ey);
-  } else {
-    ex = vx * m.p + 2.0 * vy;
-    ey = -2.0 * vx + vy * m.p;
-    m.tc = f.c0 * ex + f.s0 * ey;
-    m.ts = Cross(ex, ey, f.c0, f.s0);
-    m.qc = f.c1 * ex + f.s1 * ey;
-    m.qs = Cross(ex, ey, f.c1, f.s1);
-  }
-  return m;
+  const M2 candidate = (l2 >= 4.0) & (l2 - 4.0 < slack * slack);
+  if (!(slack > 0.0) || !Any(candidate)) return Splat(kInf);
+  const V2 p = Sqrt(l2 > 4.0 ? l2 - 4.0 : 0.0);
+  const V2 ex = vx * p - 2.0 * kSigns * vy, ey = 2.0 * kSigns * vx + vy * p;
+  // |e| = |V| |p -+ 2i| = |V|^2
+  V2 tc = f.c0 * ex + f.s0 * ey, ts = kSigns * (f.c0 * ey - f.s0 * ex);
+  V2 qc = f.c1 * ex + f.s1 * ey, qs = kSigns * (f.c1 * ey - f.s1 * ex);
+  const V2 room = best - p;
+  const M2 may = candidate & (room > min_turn) &
+                 (ScaledAngleLowerBound(tc, ts, l2) + ScaledAngleLowerBound(qc, qs, l2) < room * l2);
+  if (!Any(may)) return Splat(kInf);
+  // Lanes that cannot win get angle 0 inputs, so the atan2 sees no zero vector.
+  const V2 norm = may ? l2 : 1.0;
+  tc = may ? tc : 1.0;
+  ts = may ? ts : 0.0;
+  qc = may ? qc : 1.0;
+  qs = may ? qs : 0.0;
+  V2 ax, ay, bx, by;
+  HalfAngle(tc, ts, norm, ax, ay);
+  HalfAngle(qc, qs, norm, bx, by);
+  V2 half = Atan2(ax * by + ay * bx, ax * bx - ay * by);
+  half = half < 0.0 ? half + kTwoPi : half;
+  return may ? p + 2.0 * half : kInf;
 }
 
-// Lower bound on p + t + q of a CCC word with end-circle distance l <= 4, where t + q is
-// congruent to `turn` + p modulo 2*pi (no inverse trigonometry; see Shortest()).
-inline double CccBound(double l, double turn) {
-  const double y = 0.25 * l, y3 = y * y * y;
-  const double p_lo = kTwoPi - 2.0 * (y + (0.5 * kPi - 1.0) * y3);
-  const double p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
-  const double a = Mod2Pi(turn + p_lo);
-  return p_lo + (a + (p_hi - p_lo) < kTwoPi ? a : 0.0);
-}
-
-// For a CCC word, whether its first arc t is at most `turn` (then t + q = turn, else
-// turn + 2*pi), without the atan2 of t. With V the vector between the end circles (length l),
-// cos(mu) = x = 1 - l^2/8 the middle circle's angle and p = 2*pi - mu: RLR's t is the angle of
-// (u / V) e(p/2), LRL's of (V / u) e(p/2); e(p/2) = (-cos(mu/2), sin(mu/2)) with
-// sin(mu/2) = l/4, and `turn` is the angle of (u / w) e(p) (RLR) or (w / u) e(p) (LRL),
-// e(p) = (x, -sin(mu)). Both vectors come from products, the comparison is an arc test.
-inline bool CccFirstArcWithin(double vx, double vy, double c0, double s0, double c1, double s1,
-                              double l, double x, double turn, bool rlr) {
-  const double sh = 0.25 * l, ch = std::sqrt(std::max(0.0, 1.0 - sh * sh));
-  const double sm = 2.0 * sh * ch;
+// RLR (lane 0) and LRL (lane 1), +infinity where the word cannot beat `best` or the end circles
+// are over 4 rho apart. V (length l) joins the end circles; the middle circle's angle mu has
+// cos(mu) = x = 1 - l^2/8, sin(mu/2) = sh = l/4, and the middle arc is p = 2*pi - mu (Dubins:
+// in a shortest CCC path it exceeds pi). First a bound with no inverse trigonometry: with
+// y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3 on [0, 1], p lies in [p_lo, p_hi], and the end
+// arcs turn at least the heading change left over. Then t + q is `turn` or turn + 2*pi, by
+// whether the first arc t is at most `turn`, decided with no atan2 of t: RLR's t is the angle
+// of (u / V) e(p/2), LRL's of (V / u) e(p/2), e(p/2) = (-cos(mu/2), sin(mu/2)); `turn` is the
+// angle of (u / w) e(p) (RLR) or (w / u) e(p) (LRL), e(p) = (x, -sin(mu)): an arc test.
+inline V2 CccLengths(const Frame& f, V2 vx, V2 vy, V2 l, V2 l2, double best) {
+  const M2 near = l2 <= 16.0;
+  if (!Any(near)) return Splat(kInf);
+  const V2 dh = kSigns * (f.h0 - f.h1);  // t + q is congruent to dh + p modulo 2*pi
+  const V2 y = 0.25 * l, y3 = y * y * y;
+  const V2 p_lo = kTwoPi - 2.0 * (y + (0.5 * kPi - 1.0) * y3);
+  const V2 p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
+  const V2 a = Mod2Pi(dh + p_lo);
+  const V2 bound = p_lo + (a + (p_hi - p_lo) < kTwoPi ? a : 0.0);
+  const M2 may = near & (bound < best);
+  if (!Any(may)) return Splat(kInf);
+  const V2 sh = y, ch = Sqrt(1.0 - sh * sh > 0.0 ? 1.0 - sh * sh : 0.0);
+  const V2 x = 1.0 - l2 / 8.0 > -1.0 ? 1.0 - l2 / 8.0 : -1.0;
+  const V2 p = kTwoPi - 2.0 * Atan2(sh, ch);  // mu = 2 asin(l/4)
+  const V2 turn = Mod2Pi(dh + p);             // t + q, or t + q - 2*pi
+  const V2 sm = 2.0 * sh * ch;
   // z0 = u / V (RLR) or V / u (LRL); a0 = u / w (RLR) or w / u (LRL).
-  const double z0x = vx * c0 + vy * s0;
-  const double z0y = rlr ? Cross(vx, vy, c0, s0) : Cross(c0, s0, vx, vy);
-  const double a0x = c0 * c1 + s0 * s1;
-  const double a0y = rlr ? Cross(c1, s1, c0, s0) : Cross(c0, s0, c1, s1);
-  const double zx = -z0x * ch - z0y * sh, zy = z0y * -ch + z0x * sh;  // z0 * (-ch, sh)
-  const double ax = a0x * x + a0y * sm, ay = a0y * x - a0x * sm;      // a0 * (x, -sm)
-  return InCcwArc(1.0, 0.0, ax, ay, zx, zy, turn);
+  const V2 z0x = vx * f.c0 + vy * f.s0, z0y = kSigns * (vx * f.s0 - vy * f.c0);
+  const double a0x = f.c0 * f.c1 + f.s0 * f.s1;
+  const V2 a0y = kSigns * (f.c1 * f.s0 - f.s1 * f.c0);
+  const V2 zx = -z0x * ch - z0y * sh, zy = z0x * sh - z0y * ch;  // z0 * (-ch, sh)
+  const V2 wx = a0x * x + a0y * sm, wy = a0y * x - a0x * sm;      // a0 * (x, -sm)
+  const M2 within = InCcwArc(Splat(1.0), Splat(0.0), wx, wy, zx, zy, turn);
+  return may ? p + turn + (within ? 0.0 : kTwoPi) : kInf;
 }
 
-// The fast kernel: the shortest normalised length and its word. Words are bounded from below
-// by cheap quantities first and their inverse trigonometry is computed only if they can win.
+// The shortest normalised length and its word. Words are bounded from below by cheap
+// quantities first and their inverse trigonometry is computed only if they can win.
 inline double Shortest(const Frame& f, Word* best_word) {
-  double best;
-  Word word;
-  // Same-side CSC: the two turns sum to the heading change m (or m + 2*pi when the straight is
-  // not between the headings), so only a square root is needed.
+  // Same-side CSC, LSL (lane 0) and RSR: the two turns sum to the heading change m (or m + 2*pi
+  // when the straight is not between the headings), so only a square root is needed. Left
+  // centre of a pose is pos + (-s, c), right centre pos + (s, -c).
   const double m_left = Mod2Pi(f.h1 - f.h0);
   const double m_right = m_left > 0.0 ? kTwoPi - m_left : 0.0;  // Mod2Pi(h0 - h1)
-  double llx, lly, rrx, rry;
-  CentresLL(f, llx, lly);
-  CentresRR(f, rrx, rry);
-  const double ll2 = llx * llx + lly * lly, rr2 = rrx * rrx + rry * rry;
-  const double ll = std::sqrt(ll2), rr = std::sqrt(rr2);
-  {
-    const double lsl = ll + m_left +
-                       kTwoPi * static_cast<double>(!InCcwArc(f.c0, f.s0, f.c1, f.s1, llx, lly, m_left));
-    const double rsr = rr + m_right +
-                       kTwoPi * static_cast<double>(!InCcwArc(f.c1, f.s1, f.c0, f.s0, rrx, rry, m_right));
-    best = rsr < lsl ? rsr : lsl;
-    word = rsr < lsl ? Word::kRSR : Word::kLSL;
+  const V2 m = {m_left, m_right};
+  // Summed in the order of CentresLL/RR, so that the rounding is Segments()' own.
+  const V2 vx = (f.X - kSigns * f.s1) + kSigns * f.s0, vy = (f.Y + kSigns * f.c1) - kSigns * f.c0;
+  const V2 l2 = vx * vx + vy * vy, l = Sqrt(l2);
+  const V2 ux = {f.c0, f.c1}, uy = {f.s0, f.s1};  // LSL from the start heading, RSR from the goal's
+  const M2 inside = InCcwArc(ux, uy, Swap(ux), Swap(uy), vx, vy, m);
+  const V2 same = l + m + (inside ? 0.0 : kTwoPi);
+  double best = same[1] < same[0] ? same[1] : same[0];
+  Word word = same[1] < same[0] ? Word::kRSR : Word::kLSL;
+  const V2 mixed = MixedLengths(f, std::min(m_left, m_right), best);
+  if (mixed[0] < best) {
+    best = mixed[0];
+    word = Word::kLSR;
   }
-  // Mixed CSC: each only if its bounds leave room.
-  const double min_turn = std::min(m_left, m_right);
-  const Mixed lsr = MakeMixed(f, true, min_turn, best);
-  if (lsr.MayBeat(best, min_turn)) {
-    const double len = lsr.Length();
-    if (len < best) {
-      best = len;
-      word = Word::kLSR;
-    }
+  if (mixed[1] < best) {
+    best = mixed[1];
+    word = Word::kRSL;
   }
-  const Mixed rsl = MakeMixed(f, false, min_turn, best);
-  if (rsl.MayBeat(best, min_turn)) {
-    const double len = rsl.Length();
-    if (len < best) {
-      best = len;
-      word = Word::kRSL;
-    }
+  // CCC over the same-side centres: RLR joins the right circles (lane 1 above), LRL the left.
+  const V2 ccc = CccLengths(f, Swap(vx), Swap(vy), Swap(l), Swap(l2), best);
+  if (ccc[0] < best) {
+    best = ccc[0];
+    word = Word::kRLR;
   }
-  // CCC: only when the end circles are within 4 rho (centre distance L). The middle arc is
-  // p = 2*pi - 2 asin(L/4), and y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3 on [0, 1] bounds it
-  // without the inverse trigonometry; the end arcs turn at least the heading change left over.
-  if (rr2 <= 16.0 && CccBound(rr, f.h0 - f.h1) < best) {
-    const double x = std::max(-1.0, 1.0 - rr2 / 8.0);
-    const double p = kTwoPi - std::acos(x);
-    const double turn = Mod2Pi(f.h0 - f.h1 + p);  // t + q, or t + q - 2*pi
-    if (p + turn < best) {
-      const double len = p + turn + (CccFirstArcWithin(rrx, rry, f.c0, f.s0, f.c1, f.s1, rr, x,
-                                                       turn, true) ? 0.0 : kTwoPi);
-      if (len < best) {
-        best = len;
-        word = Word::kRLR;
-      }
-    }
-  }
-  if (ll2 <= 16.0 && CccBound(ll, f.h1 - f.h0) < best) {
-    const double x = std::max(-1.0, 1.0 - ll2 / 8.0);
-    const double p = kTwoPi - std::acos(x);
-    const double turn = Mod2Pi(f.h1 - f.h0 + p);
-    if (p + turn < best) {
-      const double len = p + turn + (CccFirstArcWithin(llx, lly, f.c0, f.s0, f.c1, f.s1, ll, x,
-                                                       turn, false) ? 0.0 : kTwoPi);
-      if (len < best) {
-        best = len;
-        word = Word::kLRL;
-      }
-    }
+  if (ccc[1] < best) {
+    best = ccc[1];
+    word = Word::kLRL;
   }
   *best_word = word;
   return best;

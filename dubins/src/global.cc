@@ -60,6 +60,10 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
                                      : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, threads);
 
+  double total_strings = static_cast<double>(orders.size());
+  for (int i = 0; i < n - 1; ++i) total_strings *= p;
+  if (!std::isfinite(options.time_limit_s)) CheckGridStrings(name(), total_strings, options_.max_strings);
+
   PlanResult result;
   result.path = Path(scenario.start, rho);
   if (n == 1) {
@@ -114,8 +118,6 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
   // time limit is checked between rows of p strings, and only once a thread holds a string,
   // so a stopped search still returns the best complete string found.
   const int64_t items = static_cast<int64_t>(orders.size()) * p;
-  double total_strings = static_cast<double>(orders.size());
-  for (int i = 0; i < n - 1; ++i) total_strings *= p;
   std::vector<Best> best(threads);
   std::vector<int64_t> strings(threads, 0), items_done(threads, 0);
   std::atomic<bool> timed_out{false};

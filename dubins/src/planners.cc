@@ -1,6 +1,7 @@
 #include "sensepath/dubins/planners.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <type_traits>
 
@@ -71,6 +72,7 @@ SearchReport RunMethod(const IpoptPlannerOptions& o, Evaluator& eval, uint64_t) 
 void GlobalOptions::Declare(OptionSet& set) {
   set.Add("resolution_deg", &resolution_deg, "heading grid step in degrees (p = 360 / step)",
           1e-3, 360.0);
+  set.Add("max_strings", &max_strings, "refuse grids of more strings than this (n! p^(n-1))", 1.0);
   set.Add("threads", &threads, "worker threads (0 = all cores)", 0, 256);
   AddOrder(set, &order);
 }
@@ -82,6 +84,14 @@ bool GlobalOptions::IsValid(std::string* error) const {
   }
   return OrderSyntaxOk(order, error);
 }
+void CheckGridStrings(const std::string& planner, double strings, double max_strings) {
+  if (!(strings > max_strings)) return;
+  char count[32];
+  std::snprintf(count, sizeof count, "%.3g", strings);
+  throw InputError(planner + ": the grid would evaluate " + count +
+                   " strings (more than max_strings); raise resolution_deg or fix the order");
+}
+
 int GlobalOptions::points() const {
   return std::max(1, static_cast<int>(std::lround(360.0 / resolution_deg)));
 }
@@ -187,6 +197,8 @@ PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector
   for (size_t oi = 0; oi < orders.size(); ++oi) {
     Evaluator eval(p.objective(orders[oi]), SearchBounds::Headings(p.dim), 0, &budget,
                    options.record_trace ? &result.trace : nullptr, static_cast<double>(oi));
+    if (!std::isfinite(options.time_limit_s))
+      eval.set_max_grid_points(kMaxGridPoints / static_cast<double>(orders.size()));
     const SearchReport report = method(eval);
     result.stats.evaluations += eval.evaluations();
     result.stats.iterations += report.iterations;

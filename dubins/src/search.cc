@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
@@ -61,18 +62,21 @@ double Evaluator::operator()(const std::vector<double>& x_in) {
 
 namespace {
 
-void CheckGridSize(int points, int d) {
-  const double total = std::pow(static_cast<double>(points), d);
-  if (total > kMaxGridPoints)
-    throw InputError("a grid of " + std::to_string(points) + " points in each of " +
-                     std::to_string(d) + " variables (" + std::to_string(total) +
-                     " evaluations) is over the limit of 1e8; use a coarser step or fewer variables");
+void CheckGridSize(const Evaluator& eval, int points) {
+  const double total = std::pow(static_cast<double>(points), eval.dim());
+  if (!(total > eval.max_grid_points())) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "a grid of %d points in each of %d variables (%.3g evaluations) is over the "
+                "limit of %.3g per order searched; use a coarser step, fewer variables or a "
+                "fixed order", points, eval.dim(), total, eval.max_grid_points());
+  throw InputError(text);
 }
 
 // Evaluates centre + k * step for k in [-half, half] on every coordinate (odometer order).
 void GridAround(Evaluator& eval, const std::vector<double>& centre, int half, double step) {
   const int d = eval.dim();
-  CheckGridSize(2 * half + 1, d);
+  CheckGridSize(eval, 2 * half + 1);
   std::vector<int> k(d, -half);
   std::vector<double> x(d);
   while (!eval.stopped()) {
@@ -103,7 +107,7 @@ SearchReport GridSearch(Evaluator& eval, int points) {
     eval({});
     return report;
   }
-  CheckGridSize(points, d);
+  CheckGridSize(eval, points);
   const SearchBounds& b = eval.bounds();
   std::vector<int> k(d, 0);
   std::vector<double> x(d);

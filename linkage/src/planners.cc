@@ -74,10 +74,9 @@ PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
   const auto orders = dubins::OrdersToSearch(options_.order, n);
   if constexpr (std::is_same_v<SearchOptionsT, GridOptions>) {
     const double p = std::max(1.0, std::round(360.0 / options_.resolution_deg));
-    const double strings = static_cast<double>(orders.size()) * std::pow(p, problem.dim());
-    if (strings > options_.max_strings)
-      throw InputError(name() + ": the grid would evaluate " + std::to_string(strings) +
-                       " strings (more than max_strings); raise resolution_deg or fix the order");
+    if (!std::isfinite(options.time_limit_s))
+      dubins::CheckGridStrings(name(), static_cast<double>(orders.size()) * std::pow(p, problem.dim()),
+                               options_.max_strings);
   }
   dubins::Parameterization param;
   param.dim = problem.dim();

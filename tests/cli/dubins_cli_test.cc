@@ -61,6 +61,9 @@ TEST_F(DubinsCli, PlannersPlanVerifyAndRejectBadOptions) {
   }
   const std::string plan = "plan --scenario s.json --planner ";
   ExpectOneLineError(Sensepath(plan + "dubins-global --opt resolution_deg=-1"), "resolution_deg");
+  // 3! 360^2 = 777,600 strings: over a cap of 1000 is refused, never run (6 targets at 1 deg
+  // would be 4e15 strings under the default cap of 2e10).
+  ExpectOneLineError(Sensepath(plan + "dubins-global --opt max_strings=1000"), "max_strings");
   ExpectOneLineError(Sensepath(plan + "dubins-nlopt --opt algorithm=GN_NOPE"),
                      "unknown NLopt algorithm 'GN_NOPE'");
   ExpectOneLineError(Sensepath(plan + "dubins-nlopt --opt max_evaluations=0"), "max_evaluations");

@@ -177,6 +177,10 @@ TEST(DubinsPlanners, BadOptionsAreInputErrorsNamingTheProblem) {
   const PlanResult bad = r.Create("dubins-bracket", {{"order", "0,0,1"}})->Plan(testing::ThesisScenarios(3, 1, 1)[0]);
   EXPECT_EQ(bad.status, PlanStatus::kInvalidInput);
   EXPECT_NE(bad.message.find("permutation"), std::string::npos);
+  // Six targets at 1 deg would be 6! 360^5 = 4e15 strings: refused at once, not run for years.
+  const PlanResult huge = r.Create("dubins-global")->Plan(testing::ThesisScenarios(6, 1, 1)[0]);
+  EXPECT_EQ(huge.status, PlanStatus::kInvalidInput);
+  EXPECT_NE(huge.message.find("max_strings"), std::string::npos) << huge.message;
 }
 
 TEST(DubinsPlanners, TraceRecordsEveryEvaluatedPoint) {

@@ -30,8 +30,14 @@ namespace sensepath::dubins {
 /// The orders a planner searches: all n! (lexicographic) or the one of `order`.
 std::vector<std::vector<int>> OrdersToSearch(const std::string& order, int n);
 
+/// A brute-force grid planner without a time limit refuses, with an InputError naming
+/// `max_strings`, a grid of more strings than that (n! p^k grows past any patience within a
+/// target or two; with a time limit the run is bounded and returns its best string so far).
+void CheckGridStrings(const std::string& planner, double strings, double max_strings);
+
 struct GlobalOptions {
   double resolution_deg = 1.0;  ///< grid step per heading; p = round(360 / resolution_deg)
+  double max_strings = 2e10;    ///< refuse grids larger than this (n! p^(n-1) strings; ~1 min)
   int threads = 0;              ///< 0 = std::thread::hardware_concurrency()
   std::string order;            ///< "" = all n! orders
 

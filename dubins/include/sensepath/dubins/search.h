@@ -27,6 +27,13 @@ struct SearchBounds {
   static SearchBounds Headings(int d);
 };
 
+/// The most points the grids of one search without a time limit may evaluate, over all the
+/// orders it searches (each grid of a method is checked: the full grid, a bracketing method's
+/// coarse grid and each of its refinement grids). Grids grow as points^d and the orders as n!;
+/// past this a grid is refused with an InputError rather than run for hours. (With a time limit
+/// the search is bounded anyway and stops with its best point.)
+inline constexpr double kMaxGridPoints = 1e8;
+
 class Evaluator {
  public:
   /// `max_evaluations` 0 = no budget; `budget` (time) and `trace` may be null. Trace rows are
@@ -47,6 +54,10 @@ class Evaluator {
   int dim() const { return bounds_.dim(); }
   /// x wrapped into the bounds (periodic) or clamped.
   std::vector<double> Normalize(std::vector<double> x) const;
+  /// The share of kMaxGridPoints this evaluator's search may spend on one grid (a search over
+  /// k orders gives each order 1/k).
+  double max_grid_points() const { return max_grid_points_; }
+  void set_max_grid_points(double points) { max_grid_points_ = points; }
 
  private:
   Objective f_;
@@ -59,6 +70,7 @@ class Evaluator {
   PlanStatus status_ = PlanStatus::kOk;
   std::vector<double> best_x_;
   double best_f_ = std::numeric_limits<double>::infinity();
+  double max_grid_points_ = kMaxGridPoints;
 };
 
 /// What a method reports besides the evaluator's best point.
@@ -67,14 +79,9 @@ struct SearchReport {
   nlohmann::json details = nlohmann::json::object();
 };
 
-/// The most points any one grid of these methods evaluates (the full grid, a bracketing
-/// method's coarse grid and each of its refinement grids). A grid in many variables (the linkage
-/// with a free offset has 2n) grows as points^d; past this it is refused with an InputError
-/// rather than run for hours.
-inline constexpr double kMaxGridPoints = 1e8;
 
 /// Full grid of `points` per coordinate over the bounds (points^d evaluations), the best
-/// becomes the evaluator's best. Throws InputError past kMaxGridPoints.
+/// becomes the evaluator's best. Throws InputError past eval.max_grid_points().
 SearchReport GridSearch(Evaluator& eval, int points);
 
 /// §2.2.2, Fig. 2.4: a coarse grid of step `initial_step`, then repeatedly a grid of step

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <unistd.h>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
@@ -22,11 +23,22 @@ void PlanOptions::Validate() const {
     throw InputError("memory limit must be non-negative");
 }
 
+double DefaultMemoryLimitMb() {
+  static const double mb = [] {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    // Unknown size: assume a small machine rather than none.
+    const double bytes = pages > 0 && page > 0 ? static_cast<double>(pages) * page : 4.0 * (1 << 30);
+    return 0.6 * bytes / (1024.0 * 1024.0);
+  }();
+  return mb;
+}
+
 Budget::Budget(const PlanOptions& options)
     : start_(Clock::now()),
       limit_s_(options.time_limit_s),
       node_limit_(options.node_limit),
-      memory_limit_bytes_(options.memory_limit_mb * 1024.0 * 1024.0) {}
+      memory_limit_bytes_((options.memory_limit_mb > 0 ? options.memory_limit_mb : DefaultMemoryLimitMb()) *
+                          1024.0 * 1024.0) {}
 
 double Budget::elapsed_s() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();

@@ -144,6 +144,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
         << Duration(elapsed) << " ETA " << Duration(eta) << "   " << std::flush;
   };
 
+  const int jobs = std::max(1, std::min<int>(o.jobs, std::max(1, total)));
   auto worker = [&]() {
     for (;;) {
       const size_t i = next.fetch_add(1);
@@ -160,7 +161,8 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       po.step_rad = r.step_rad;
       po.time_limit_s = c.time_limit_s > 0 ? c.time_limit_s : std::numeric_limits<double>::infinity();
       po.node_limit = c.node_limit;
-      po.memory_limit_mb = c.memory_limit_mb;
+      // Runs in parallel share the machine: each gets its share of the default.
+      po.memory_limit_mb = c.memory_limit_mb > 0 ? c.memory_limit_mb : DefaultMemoryLimitMb() / jobs;
       PlanResult result;
       try {
         const auto planner = registry.Create(p.name, p.options);  // one planner object per run
@@ -215,7 +217,6 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
     }
   };
 
-  const int jobs = std::max(1, std::min<int>(o.jobs, std::max(1, total)));
   std::vector<std::thread> threads;
   for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();

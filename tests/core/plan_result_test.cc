@@ -3,9 +3,29 @@
 #include <gtest/gtest.h>
 
 #include "sensepath/core/error.h"
+#include "sensepath/core/planner.h"
 
 namespace sensepath {
 namespace {
+
+TEST(Budget, NoMemoryLimitMeansTheDefaultNotNone) {
+  // A tree search told nothing about memory must still stop before the kernel kills it (an
+  // LRTA* run with a narrow footprint grew to 24 GB before this default existed).
+  const double mb = DefaultMemoryLimitMb();
+  EXPECT_GT(mb, 100.0);
+  const Budget unset{PlanOptions{}};
+  const int64_t bytes_per_node = 44;
+  const auto nodes_of = [&](double megabytes) {
+    return static_cast<int64_t>(megabytes * 1024 * 1024 / bytes_per_node);
+  };
+  EXPECT_FALSE(unset.NodesExceeded(nodes_of(0.9 * mb), bytes_per_node));
+  EXPECT_TRUE(unset.NodesExceeded(nodes_of(1.1 * mb), bytes_per_node));
+  PlanOptions explicit_limit;
+  explicit_limit.memory_limit_mb = 10;
+  const Budget ten{explicit_limit};
+  EXPECT_FALSE(ten.NodesExceeded(nodes_of(9), bytes_per_node));
+  EXPECT_TRUE(ten.NodesExceeded(nodes_of(11), bytes_per_node));
+}
 
 TEST(PlanResult, JsonRoundTripFollowsSchema) {
   PlanResult r;

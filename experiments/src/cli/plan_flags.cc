@@ -14,7 +14,7 @@ void PlanFlags::AddTo(CLI::App& app) {
   app.add_option("--seed", seed, "Seed of every random choice")->capture_default_str();
   time_limit_flag = app.add_option("--time-limit", time_limit_s, "Wall-time limit per plan, s (default none)");
   app.add_option("--node-limit", node_limit, "Limit on tree nodes alive at once (default none)");
-  app.add_option("--memory-limit", memory_limit_mb, "Limit on tree node memory, MiB (default none)");
+  app.add_option("--memory-limit", memory_limit_mb, "Limit on tree node memory, MiB (default 60 % of physical memory)");
 }
 
 PlanOptions PlanFlags::Resolve(double turn_radius) const {

@@ -24,7 +24,9 @@ struct PlanOptions {
   uint64_t seed = 1;            ///< every random choice flows from it
   double time_limit_s = std::numeric_limits<double>::infinity();
   int64_t node_limit = 0;       ///< tree nodes alive at once; 0 = none
-  double memory_limit_mb = 0;   ///< node memory; 0 = none
+  /// Tree node memory; 0 = DefaultMemoryLimitMb(), so a search that grows without bound stops
+  /// with its best path (status memory_limit) instead of being killed by the kernel.
+  double memory_limit_mb = 0;
   double step_rad = kDefaultStepRad;  ///< discrete-step size dpsi = dS / R_t (§3.1.2)
   bool record_trace = false;    ///< optimizers keep every evaluated point
 
@@ -33,6 +35,11 @@ struct PlanOptions {
   /// Throws InputError naming the field.
   void Validate() const;
 };
+
+/// The memory limit of a plan that sets none: 60 % of the machine's physical memory (the rest
+/// is for the process beyond its tree, other plans and the system). A caller that runs k plans
+/// at once gives each a k-th of it.
+double DefaultMemoryLimitMb();
 
 /// Time and size limits as seen from inside a planner (cf. OMPL's PlannerTerminationCondition).
 class Budget {

@@ -35,7 +35,7 @@ struct ExperimentConfig {
   std::vector<uint64_t> seeds;
   double time_limit_s = 60.0;        ///< per run; thesis §4.1.1: one minute. 0 = none
   int64_t node_limit = 0;            ///< 0 = none
-  double memory_limit_mb = 0.0;      ///< 0 = none
+  double memory_limit_mb = 0.0;      ///< per run; 0 = DefaultMemoryLimitMb() / jobs
 };
 
 /// Reads a YAML or JSON file into JSON (YAML maps/sequences/scalars become JSON; scalars that

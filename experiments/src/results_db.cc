@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
+#include <cstdio>
 
 #include "sensepath/core/error.h"
 #include "sensepath_version.h"
@@ -207,6 +209,21 @@ int64_t ResultsDb::MergeFrom(const std::string& path) {
   }
   Exec("DETACH DATABASE src");
   return Count() - before;
+}
+
+std::vector<RunRow> LatestRuns(const std::vector<RunRow>& rows, int64_t* superseded) {
+  std::map<std::string, size_t> last;  // identity -> index of its last row
+  auto identity = [](const RunRow& r) {
+    char step[32];
+    std::snprintf(step, sizeof step, "%.12g", r.step_rad);
+    return r.label + '\x1f' + r.scenario_hash + '\x1f' + step + '\x1f' + std::to_string(r.seed);
+  };
+  for (size_t i = 0; i < rows.size(); ++i) last[identity(rows[i])] = i;
+  std::vector<RunRow> out;
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (last[identity(rows[i])] == i) out.push_back(rows[i]);
+  if (superseded) *superseded = static_cast<int64_t>(rows.size() - out.size());
+  return out;
 }
 
 std::string HostName() {

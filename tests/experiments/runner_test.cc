@@ -274,5 +274,36 @@ TEST_F(Runner, ReportGroupsByPlannerStepAndTargets) {
   EXPECT_THROW(GroupSummaries(rows, "speed"), InputError);
 }
 
+TEST(LatestRuns, ARunAgainUnderAnotherKeyReplacesTheEarlierOne) {
+  // An upgrade that adds a planner option changes the run keys, so a resumed sweep runs those
+  // planners again; a report must count each scenario once, with the newer run.
+  auto row = [](const std::string& key, const std::string& label, const std::string& scenario,
+                double step, int64_t seed, double length) {
+    RunRow r;
+    r.run_key = key;
+    r.label = label;
+    r.scenario_hash = scenario;
+    r.step_rad = step;
+    r.seed = seed;
+    r.length_rt = length;
+    return r;
+  };
+  const std::vector<RunRow> rows = {
+      row("k1", "a", "s1", 0.2, 1, 1.0), row("k2", "a", "s2", 0.2, 1, 2.0),
+      row("k3", "b", "s1", 0.2, 1, 3.0),  // another label: kept
+      row("k4", "a", "s1", 0.3, 1, 4.0),  // another step: kept
+      row("k5", "a", "s1", 0.2, 2, 5.0),  // another seed: kept
+      row("k6", "a", "s1", 0.2, 1, 6.0),  // k1 again under a new key: replaces it
+  };
+  int64_t superseded = -1;
+  const auto latest = LatestRuns(rows, &superseded);
+  EXPECT_EQ(superseded, 1);
+  std::vector<std::string> keys;
+  for (const RunRow& r : latest) keys.push_back(r.run_key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"k2", "k3", "k4", "k5", "k6"}));
+  EXPECT_EQ(LatestRuns({rows[0], rows[1]}, &superseded).size(), 2u);
+  EXPECT_EQ(superseded, 0);
+}
+
 }  // namespace
 }  // namespace sensepath::experiments

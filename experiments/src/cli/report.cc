@@ -47,7 +47,12 @@ Command AddReportCommand(CLI::App& parent) {
             if (!std::filesystem::is_regular_file(a->db))
               throw InputError("--db: cannot read results database '" + a->db + "'");
             experiments::ResultsDb db(a->db);
-            const auto rows = db.Rows();
+            int64_t superseded = 0;
+            const auto rows = experiments::LatestRuns(db.Rows(), &superseded);
+            if (superseded > 0)
+              std::cerr << "sensepath: report: " << superseded
+                        << " runs left out, superseded by a later run of the same label, scenario, "
+                           "step and seed\n";
             experiments::Table table;
             if (!a->pdf.empty()) {
               table = experiments::PdfTable(rows, a->pdf, a->metric, a->pdf_step, a->pdf_targets);

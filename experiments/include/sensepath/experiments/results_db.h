@@ -76,6 +76,12 @@ class ResultsDb {
   std::string path_;
 };
 
+/// The rows a report counts: of the runs of one label, scenario, step and seed that were run
+/// again under another run key (other options, e.g. after an upgrade added an option with a
+/// default), only the last stored; otherwise `rows` unchanged, in order. `superseded` (if
+/// given) gets the number left out.
+std::vector<RunRow> LatestRuns(const std::vector<RunRow>& rows, int64_t* superseded = nullptr);
+
 /// Host name and CPU model ("unknown" when they cannot be read).
 std::string HostName();
 std::string CpuModel();

@@ -9,3 +9,11 @@ sensepath_add_library(dubins
           src/nlopt_search.cc src/ipopt_search.cc src/planners.cc src/global.cc src/register.cc
   PUBLIC_DEPS sensepath::core
   PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+
+# DubinsShortestLengths' four-pairs-per-vector kernel, for x86-64 CPUs with AVX2 and FMA; the
+# library picks it at run time (__builtin_cpu_supports), so the build still runs on any x86-64.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(sensepath_dubins PRIVATE src/dubins_batch_avx2.cc)
+  set_source_files_properties(src/dubins_batch_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(sensepath_dubins PRIVATE SENSEPATH_DUBINS_AVX2=1)
+endif()

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <span>
 #include <thread>
 
 #include "sensepath/core/angle.h"
@@ -99,8 +100,10 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
   std::vector<double> first(static_cast<size_t>(n) * p);       // start -> (a, k)
   std::vector<double> pair(static_cast<size_t>(n) * n * pp);   // (a, k) -> (b, l)
   std::vector<double> last(static_cast<size_t>(n) * n * p);    // (b, l) -> c, attack heading
+  // Each table row is one endpoint to the p endpoints of a target: one batch call.
+  auto endpoints_of = [&](int target) { return std::span(ends).subspan(static_cast<size_t>(target) * p, p); };
   for (int a = 0; a < n; ++a)
-    for (int k = 0; k < p; ++k) first[a * p + k] = DubinsShortestLength(start, ends[a * p + k], rho);
+    DubinsShortestLengths(start, endpoints_of(a), rho, std::span(first).subspan(static_cast<size_t>(a) * p, p));
   const int64_t rows = static_cast<int64_t>(n) * n * p;
   ParallelFor(rows, threads, [&](int64_t row, int) {
     const int a = static_cast<int>(row / (static_cast<int64_t>(n) * p));
@@ -110,8 +113,9 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     const DubinsEndpoint& from = ends[a * p + k];
     last[(static_cast<size_t>(a) * n + b) * p + k] =
         ShortestToPoint(from, problem.targets[b], rho).length();
-    double* out = &pair[(static_cast<size_t>(a) * n + b) * pp + static_cast<size_t>(k) * p];
-    for (int l = 0; l < p; ++l) out[l] = DubinsShortestLength(from, ends[b * p + l], rho);
+    DubinsShortestLengths(from, endpoints_of(b), rho,
+                          std::span(pair).subspan((static_cast<size_t>(a) * n + b) * pp +
+                                                      static_cast<size_t>(k) * p, p));
   });
 
   // Strings: items are (order, first heading); inner levels enumerate the other headings. The

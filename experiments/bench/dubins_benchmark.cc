@@ -1,6 +1,7 @@
 // Dubins benchmarks (issue 3), each measured side by side with its reference in one run:
 //   1. shortest Dubins length on the same 1,000,000 random pose pairs: sensepath's
-//      DubinsShortestLength against OMPL's DubinsStateSpace::distance; the ratio is printed;
+//      DubinsShortestLength (one call per pair) and DubinsShortestLengths (all pairs in one
+//      call) against OMPL's DubinsStateSpace::distance; both ratios are printed;
 //   2. dubins-global, 3 targets at 1 degree (777,600 strings), wall time;
 //   3. every constrained-end planner, heading (dubins-*) and linkage (linkage-*, §2.3)
 //      parameterizations, on 200 seeded thesis scenarios (3 targets): mean length,
@@ -18,6 +19,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/dubins/dubins_path.h"
@@ -91,6 +94,19 @@ void BM_SensepathShortestLength(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kPairs);
 }
 
+// The same pairs through the many-pairs call (DubinsShortestLengths: four pairs per AVX2
+// vector where the CPU has it), as dubins-global's tables use it.
+void BM_SensepathShortestLengths(benchmark::State& state) {
+  const Pairs& p = SharedPairs();
+  std::vector<double> out(kPairs);
+  for (auto _ : state) {
+    sensepath::dubins::DubinsShortestLengths(p.from, p.to, kRho, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPairs);
+}
+
 void BM_OmplDistance(benchmark::State& state) {
   const Pairs& p = SharedPairs();
   for (auto _ : state) {
@@ -123,6 +139,7 @@ void BM_DubinsGlobal3Targets1Deg(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SensepathShortestLength)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SensepathShortestLengths)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_OmplDistance)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DubinsGlobal3Targets1Deg)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
@@ -199,12 +216,14 @@ int main(int argc, char** argv) {
   Recorder recorder;
   benchmark::RunSpecifiedBenchmarks(&recorder);
   const auto& t = recorder.times;
-  if (t.count("BM_SensepathShortestLength") && t.count("BM_OmplDistance"))
-    std::printf("\nshortest Dubins length, same %d pairs (CPU time): sensepath %.1f ns/pair, OMPL "
-                "%.1f ns/pair, ratio %.2fx\n",
-                kPairs, t.at("BM_SensepathShortestLength") * 1e6 / kPairs,
-                t.at("BM_OmplDistance") * 1e6 / kPairs,
-                t.at("BM_OmplDistance") / t.at("BM_SensepathShortestLength"));
+  for (const char* ours : {"BM_SensepathShortestLength", "BM_SensepathShortestLengths"})
+    if (t.count(ours) && t.count("BM_OmplDistance"))
+      std::printf("\nshortest Dubins length, same %d pairs (CPU time): sensepath %s %.1f ns/pair, "
+                  "OMPL %.1f ns/pair, ratio %.2fx",
+                  kPairs, std::string(ours).ends_with('s') ? "many at once" : "one call per pair",
+                  t.at(ours) * 1e6 / kPairs, t.at("BM_OmplDistance") * 1e6 / kPairs,
+                  t.at("BM_OmplDistance") / t.at(ours));
+  std::printf("\n");
   if (table > 0) PlannerTable(table);
   return 0;
 }

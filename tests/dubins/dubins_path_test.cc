@@ -10,6 +10,8 @@
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <random>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "sensepath/core/angle.h"
 
@@ -119,6 +121,54 @@ TEST(DubinsPath, EveryWordRecoversItsOwnSegments) {
       ASSERT_LT(EndError(best.ToPath(from), to), 1e-7);
     }
   }
+}
+
+TEST(DubinsPath, ManyPairsAtOnceAgreeWithOneByOne) {
+  // DubinsShortestLengths runs another kernel (four pairs per vector where the CPU has AVX2):
+  // the same lengths as DubinsShortestLength on random pairs, on the degenerate ones (the same
+  // pose, a goal on the start's circles, centres 4 rho apart, headings at +-pi and past 1e5
+  // rad), for every count (the tail past a multiple of four goes one by one).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-4 * kRho, 4 * kRho), ang(-kPi, kPi);
+  std::vector<Pose> from, to;
+  for (int k = 0; k < 20000; ++k) {
+    from.push_back({pos(rng), pos(rng), ang(rng)});
+    to.push_back({pos(rng), pos(rng), ang(rng)});
+  }
+  const Pose o{0, 0, 0};
+  for (const Pose& p : {o, Pose{0, 0, kPi}, Pose{0, 0, -kPi}, Pose{0, 2 * kRho, kPi},
+                        Pose{4 * kRho, 0, kPi}, Pose{kRho, kRho, kPi / 2}, Pose{0, 0, 1e6},
+                        Pose{10, 0, kPi}, Pose{4 * kRho + 1e-9, 0, 0}, Pose{0, -2 * kRho, kPi}}) {
+    from.push_back(o);
+    to.push_back(p);
+    from.push_back(p);
+    to.push_back(o);
+  }
+  for (size_t n : {from.size(), size_t{0}, size_t{1}, size_t{3}, size_t{4}, size_t{7}}) {
+    std::vector<double> out(n);
+    DubinsShortestLengths(std::span(from).first(n), std::span(to).first(n), kRho, out);
+    for (size_t i = 0; i < n; ++i) {
+      const double one = DubinsShortestLength(from[i], to[i], kRho);
+      // A heading of 1e6 rad loses ~1e-10 rad to its reduction, rounded differently by each
+      // kernel (the vector one fuses multiply and add).
+      const bool huge = std::abs(from[i].heading) > 1e3 || std::abs(to[i].heading) > 1e3;
+      ASSERT_NEAR(out[i], one, 1e-12 * one + (huge ? 1e-6 : 1e-9)) << i;
+    }
+  }
+  // From one endpoint to many: the rows of dubins-global's tables.
+  const DubinsEndpoint start(from[0]);
+  std::vector<DubinsEndpoint> ends;
+  for (const Pose& p : to) ends.emplace_back(p);
+  std::vector<double> row(ends.size());
+  DubinsShortestLengths(start, ends, kRho, row);
+  for (size_t i = 0; i < ends.size(); ++i) {
+    const bool huge = std::abs(ends[i].heading) > 1e3;
+    ASSERT_NEAR(row[i], DubinsShortestLength(start, ends[i], kRho), 1e-12 * row[i] + (huge ? 1e-6 : 1e-9))
+        << i;
+  }
+  std::vector<double> short_out(3);
+  EXPECT_THROW(DubinsShortestLengths(std::span(from).first(4), std::span(to).first(4), kRho, short_out),
+               std::invalid_argument);
 }
 
 TEST(DubinsPath, ClosedFormCases) {

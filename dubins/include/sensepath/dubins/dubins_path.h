@@ -16,6 +16,7 @@
 // shortest path never makes a full loop), so near-degenerate inputs never add a spurious 2*pi.
 
 #include <array>
+#include <span>
 #include <string>
 
 #include "sensepath/core/path.h"
@@ -62,6 +63,15 @@ struct DubinsEndpoint {
 /// Length of the shortest Dubins path from `from` to `to` at radius `rho` (> 0).
 double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho);
 double DubinsShortestLength(const Pose& from, const Pose& to, double rho);
+
+/// DubinsShortestLength of many pairs, out[i] for (from[i], to[i]): the same lengths up to
+/// rounding (1e-12 relative), several pairs per instruction on x86-64 CPUs with AVX2 and FMA,
+/// else one by one. The sizes must agree (std::invalid_argument).
+void DubinsShortestLengths(std::span<const Pose> from, std::span<const Pose> to, double rho,
+                           std::span<double> out);
+/// The same from one endpoint to many (a row of dubins-global's segment tables).
+void DubinsShortestLengths(const DubinsEndpoint& from, std::span<const DubinsEndpoint> to,
+                           double rho, std::span<double> out);
 
 /// The shortest word with its segments (the word DubinsShortestLength picks).
 DubinsPath DubinsShortest(const Pose& from, const Pose& to, double rho);

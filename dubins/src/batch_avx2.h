@@ -1,0 +1,25 @@
+#pragma once
+// The entry points of dubins_batch_avx2.cc, the many-pairs kernel of DubinsShortestLengths for
+// x86-64 CPUs with AVX2 and FMA (called only where the CPU has them). Plain data only: that
+// translation unit is compiled with AVX2 enabled, so it includes no header with shared inline
+// code, which the linker could keep in its AVX2 build for callers on any CPU. dubins_path.cc
+// checks that these mirror Pose and DubinsEndpoint.
+
+#include <cstddef>
+
+namespace sensepath::dubins::avx2 {
+
+struct Xyh {
+  double x, y, heading;
+};
+struct Endpoint {
+  double x, y, c, s, heading;
+};
+
+/// out[i] = the shortest length from from[i] to to[i], i < n, n % 4 == 0, for arrays of Pose
+/// (read by memcpy into Xyh, so no object is accessed through another type).
+void ShortestLengths(const void* from, const void* to, size_t n, double rho, double* out);
+/// out[i] = the shortest length from `from` to to[i], for arrays of DubinsEndpoint likewise.
+void ShortestLengthsFrom(const void* from, const void* to, size_t n, double rho, double* out);
+
+}  // namespace sensepath::dubins::avx2

@@ -3,13 +3,16 @@
 // two poses is a turn-straight-turn (CSC) or turn-turn-turn (CCC) path with every turn at the
 // minimum radius rho. There are six words: LSL, RSR, LSR, RSL, RLR, LRL.
 //
-// Two entry points:
+// Three entry points:
 //   * DubinsShortestLength(): the length only, the hot kernel of the constrained-end
 //     optimizers. No allocation; one sine/cosine pair per pose (its own 1-ulp polynomial, or
 //     none with a precomputed DubinsEndpoint); square roots for the two same-side CSC words
-//     (their turns sum to the heading change, or one more turn: an arc test decides); one atan2
-//     for a mixed CSC word, and only when cheap lower bounds say it can still win; one acos for
-//     a CCC word, likewise, and no atan2 (its turn count is again an arc test).
+//     (their turns sum to the heading change, or one more turn: an arc test decides); one
+//     (table-reduced, not libm) atan2 for the mixed CSC words, and only when cheap lower bounds
+//     say one can still win; one more for the CCC words, likewise (their turn count is again an
+//     arc test). Mirror words are computed in pairs, one per SIMD lane (src/lanes.h).
+//   * DubinsShortestLengths(): the same for many pairs at once, four per AVX2 vector on CPUs
+//     that have it, every word computed branch-free (about half the time per pair).
 //   * DubinsShortest() / DubinsAllWords(): the words with their three segment lengths, for
 //     paths, `sensepath dubins --all` and the tests.
 // Lengths are exact up to rounding; angles within 1e-9 rad of a full turn are taken as zero (a

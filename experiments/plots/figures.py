@@ -38,8 +38,15 @@ class Experiment:
         self.name = self.meta["name"]
         con = sqlite3.connect(db)
         con.row_factory = sqlite3.Row
-        self._rows = [dict(r) for r in con.execute("SELECT * FROM runs ORDER BY rowid")]
+        rows = [dict(r) for r in con.execute("SELECT * FROM runs ORDER BY rowid")]
         con.close()
+        # As `sensepath report` (experiments::LatestRuns): a run repeated under a new run key
+        # (other options, e.g. after an upgrade added one) counts once, the last stored.
+        last = {}
+        for i, r in enumerate(rows):
+            last[(r["label"], r["scenario_hash"], "%.12g" % r["step_rad"], r["seed"])] = i
+        self._rows = [r for i, r in enumerate(rows)
+                      if last[(r["label"], r["scenario_hash"], "%.12g" % r["step_rad"], r["seed"])] == i]
         self._reports = {}
 
     # Labels in config order that have data; and those the config lists but could not run.

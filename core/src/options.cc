@@ -9,6 +9,18 @@
 
 namespace sensepath {
 
+std::optional<double> ParseNumber(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {  // not a number, or out of range
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return v;
+}
+
 KeyValues ParseKeyValues(const std::vector<std::string>& items) {
   KeyValues kv;
   for (const std::string& item : items) {
@@ -49,15 +61,10 @@ void OptionSet::Add(const std::string& key, double* field, std::string help, dou
                     double max) {
   entries_.push_back({{key, "real", FormatDouble(*field), std::move(help)},
                       [=](const std::string& text) -> std::string {
-                        size_t used = 0;
-                        double v = 0;
-                        try {
-                          v = std::stod(text, &used);
-                        } catch (const std::exception&) {
-                          used = 0;
-                        }
-                        if (text.empty() || used != text.size() || !std::isfinite(v))
+                        const std::optional<double> parsed = ParseNumber(text);
+                        if (!parsed || !std::isfinite(*parsed))
                           return "'" + text + "' is not a finite number";
+                        const double v = *parsed;
                         if (v < min || v > max)
                           return "must be in [" + FormatDouble(min) + ", " + FormatDouble(max) +
                                  "], got " + text;

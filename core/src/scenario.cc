@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sensepath/core/error.h"
+#include "sensepath/core/options.h"
 
 namespace sensepath {
 
@@ -50,18 +51,10 @@ std::vector<double> Numbers(const std::string& line, size_t count, const std::st
   std::stringstream in(line);
   std::string item;
   while (std::getline(in, item, ',')) {
-    item = Trim(item);
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size())
-      throw InputError(where + ": '" + Trim(line) + "' is not a list of numbers");
-    if (!std::isfinite(v)) throw InputError(where + ": non-finite number in '" + Trim(line) + "'");
-    out.push_back(v);
+    const std::optional<double> v = ParseNumber(Trim(item));
+    if (!v) throw InputError(where + ": '" + Trim(line) + "' is not a list of numbers");
+    if (!std::isfinite(*v)) throw InputError(where + ": non-finite number in '" + Trim(line) + "'");
+    out.push_back(*v);
   }
   if (out.size() != count)
     throw InputError(where + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sensepath/core/error.h"
+#include "sensepath/core/options.h"
 
 namespace sensepath::linkage {
 
@@ -42,16 +43,10 @@ std::vector<SensorPoint> SensorPoints(const Footprint& f, double standoff, const
   if (mode == "plus") return {inside(y_hi)};
   if (mode == "minus") return {inside(y_lo)};
   if (mode == "zero") return {inside(0.0)};
-  size_t used = 0;
-  double d = 0;
-  try {
-    d = std::stod(mode, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (mode.empty() || used != mode.size() || !std::isfinite(d))
+  const std::optional<double> d = ParseNumber(mode);
+  if (!d || !std::isfinite(*d))
     throw InputError("offset must be both, plus, minus, zero or a number, not '" + mode + "'");
-  return {inside(d)};
+  return {inside(*d)};
 }
 
 BreakageFix BreakageFixFromString(const std::string& name) {

@@ -1,7 +1,6 @@
 #include "sensepath/linkage/planners.h"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "sensepath/core/error.h"
 #include "sensepath/dubins/dubins_string.h"
@@ -20,9 +19,8 @@ bool GeometryOptions::IsValid(std::string* error) const {
   if (offset == "both" || offset == "plus" || offset == "minus" || offset == "zero" ||
       offset == "free")
     return true;
-  char* end = nullptr;
-  const double d = std::strtod(offset.c_str(), &end);
-  if (!offset.empty() && *end == '\0' && std::isfinite(d)) return true;
+  const std::optional<double> d = ParseNumber(offset);
+  if (d && std::isfinite(*d)) return true;
   *error = "offset must be both, plus, minus, zero, free or a number, not '" + offset + "'";
   return false;
 }
@@ -43,7 +41,8 @@ LinkageProblem GeometryOptions::Problem(const Scenario& scenario) const {
 }
 
 void GridOptions::Declare(OptionSet& set) {
-  set.Add("resolution_deg", &resolution_deg, "grid step per variable in degrees (p = 360 / step)", 1e-3, 360.0);
+  set.Add("resolution_deg", &resolution_deg, "grid step per variable in degrees (p = 360 / step)",
+          1e-3, 360.0);
   set.Add("max_strings", &max_strings, "refuse grids of more strings than this (n! p^n)", 1.0);
   set.Add("order", &order, "fixed target order, e.g. 2,0,1 (empty: all n! orders)");
 }
@@ -74,9 +73,9 @@ PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
   const auto orders = dubins::OrdersToSearch(options_.order, n);
   if constexpr (std::is_same_v<SearchOptionsT, GridOptions>) {
     const double p = std::max(1.0, std::round(360.0 / options_.resolution_deg));
+    const double strings = static_cast<double>(orders.size()) * std::pow(p, problem.dim());
     if (!std::isfinite(options.time_limit_s))
-      dubins::CheckGridStrings(name(), static_cast<double>(orders.size()) * std::pow(p, problem.dim()),
-                               options_.max_strings);
+      dubins::CheckGridStrings(this->name(), strings, options_.max_strings);
   }
   dubins::Parameterization param;
   param.dim = problem.dim();

@@ -3,12 +3,14 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
 #include "sensepath/core/error.h"
+#include "sensepath/core/options.h"
 #include "sensepath/dubins/dubins_path.h"
 
 namespace sensepath::cli {
@@ -22,18 +24,13 @@ std::vector<double> ParseLine(const std::string& line, int number) {
   std::string item;
   const std::string where = "dubins: line " + std::to_string(number) + ": ";
   while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (used == 0 || used != item.size())
-      throw InputError(where + "'" + item + "' is not a number (expected x0,y0,h0,x1,y1,h1,rho)");
-    if (!std::isfinite(x)) throw InputError(where + "non-finite value '" + item + "'");
-    v.push_back(x);
+    std::string number_text = item;  // blanks around a number are fine
+    while (!number_text.empty() && std::isspace(static_cast<unsigned char>(number_text.back())))
+      number_text.pop_back();
+    const std::optional<double> x = ParseNumber(number_text);
+    if (!x) throw InputError(where + "'" + item + "' is not a number (expected x0,y0,h0,x1,y1,h1,rho)");
+    if (!std::isfinite(*x)) throw InputError(where + "non-finite value '" + item + "'");
+    v.push_back(*x);
   }
   if (!line.empty() && line.back() == ',') v.push_back(std::nan(""));  // trailing comma
   if (v.size() != 7)

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "sensepath/core/error.h"
+#include "sensepath/core/options.h"
 #include "sensepath/dubins/dubins_string.h"
 #include "sensepath/experiments/builtin.h"
 #include "sensepath/experiments/landscape.h"
@@ -18,16 +19,10 @@ std::vector<double> ParseNumbers(const std::string& text, const char* flag) {
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !std::isfinite(v))
+    const std::optional<double> v = ParseNumber(item);
+    if (!v || !std::isfinite(*v))
       throw InputError(std::string(flag) + ": '" + text + "' is not a comma-separated list of numbers");
-    out.push_back(v);
+    out.push_back(*v);
   }
   return out;
 }

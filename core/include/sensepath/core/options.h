@@ -8,12 +8,17 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sensepath {
 
 using KeyValues = std::map<std::string, std::string>;
+
+/// The whole of `text` as a number (std::stod's syntax; leading blanks allowed), or nullopt.
+/// Non-finite values ("inf", "nan") come back as parsed: callers that need finite check.
+std::optional<double> ParseNumber(const std::string& text);
 
 /// Parses "key=value" strings. Throws InputError on a missing '=', an empty key or a repeat.
 KeyValues ParseKeyValues(const std::vector<std::string>& items);

@@ -86,6 +86,20 @@ class Planner {
   std::string name_;
 };
 
+/// A planner bound to its Options struct, as PlannerRegistry::Add builds it
+/// (PlannerT(name, PlannerT::Options)); a method derives from it and implements DoPlan, reading
+/// options_.
+template <class OptionsT>
+class PlannerWithOptions : public Planner {
+ public:
+  using Options = OptionsT;
+  PlannerWithOptions(std::string name, Options options)
+      : Planner(std::move(name)), options_(std::move(options)) {}
+
+ protected:
+  Options options_;
+};
+
 /// Re-flies `path` on `scenario` (continuous sensing) and fills result.order, result.visits,
 /// result.senses_all, result.length and result.turn_radius.
 void FillFromPath(const Scenario& scenario, PlanResult& result);

@@ -39,16 +39,13 @@ struct BranchOptions {
   bool IsValid(std::string* error) const;
 };
 
-class BranchPlanner : public Planner {
+class BranchPlanner : public PlannerWithOptions<BranchOptions> {
  public:
-  using Options = BranchOptions;
-  BranchPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 }  // namespace sensepath::discrete

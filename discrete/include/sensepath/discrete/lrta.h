@@ -46,16 +46,13 @@ struct LrtaOptions {
   bool IsValid(std::string* error) const;
 };
 
-class LrtaPlanner : public Planner {
+class LrtaPlanner : public PlannerWithOptions<LrtaOptions> {
  public:
-  using Options = LrtaOptions;
-  LrtaPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 }  // namespace sensepath::discrete

@@ -43,16 +43,13 @@ struct OptimalOptions {
   bool IsValid(std::string* error) const;
 };
 
-class OptimalPlanner : public Planner {
+class OptimalPlanner : public PlannerWithOptions<OptimalOptions> {
  public:
-  using Options = OptimalOptions;
-  OptimalPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 }  // namespace sensepath::discrete

@@ -25,16 +25,13 @@ WalkEnd MultiSourceWalk(const TreeModel& model, NodeState& node, bool special_ca
                         int max_steps, Budget* budget, std::vector<Move>* moves,
                         int* degenerate_steps);
 
-class PotentialMultiPlanner : public Planner {
+class PotentialMultiPlanner : public PlannerWithOptions<GreedyOptions> {
  public:
-  using Options = GreedyOptions;
-  PotentialMultiPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 }  // namespace sensepath::discrete

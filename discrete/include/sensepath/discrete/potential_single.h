@@ -57,16 +57,13 @@ PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, Wa
 void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,
                        bool special_case, int max_steps, std::vector<Move>* moves);
 
-class PotentialSinglePlanner : public Planner {
+class PotentialSinglePlanner : public PlannerWithOptions<GreedyOptions> {
  public:
-  using Options = GreedyOptions;
-  PotentialSinglePlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 }  // namespace sensepath::discrete

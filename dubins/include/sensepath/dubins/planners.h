@@ -46,16 +46,13 @@ struct GlobalOptions {
   int points() const;
 };
 
-class GlobalPlanner : public Planner {
+class GlobalPlanner : public PlannerWithOptions<GlobalOptions> {
  public:
-  using Options = GlobalOptions;
-  GlobalPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions::PlannerWithOptions;
 
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 /// Options common to the generic-search planners.
@@ -138,16 +135,14 @@ PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector
 
 /// One planner class per method over the heading objective (generic search in search.h).
 template <class OptionsT>
-class SearchPlanner : public Planner {
+class SearchPlanner : public PlannerWithOptions<OptionsT> {
  public:
-  using Options = OptionsT;
-  SearchPlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions<OptionsT>::PlannerWithOptions;
 
  private:
+  using PlannerWithOptions<OptionsT>::options_;
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 using BracketPlanner = SearchPlanner<BracketPlannerOptions>;

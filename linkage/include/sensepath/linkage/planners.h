@@ -55,16 +55,14 @@ struct PlannerOptions : SearchOptionsT, GeometryOptions {
 };
 
 template <class SearchOptionsT>
-class LinkagePlanner : public Planner {
+class LinkagePlanner : public PlannerWithOptions<PlannerOptions<SearchOptionsT>> {
  public:
-  using Options = PlannerOptions<SearchOptionsT>;
-  LinkagePlanner(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  using PlannerWithOptions<PlannerOptions<SearchOptionsT>>::PlannerWithOptions;
 
  private:
+  using PlannerWithOptions<PlannerOptions<SearchOptionsT>>::options_;
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
-  Options options_;
 };
 
 using LinkageGlobalPlanner = LinkagePlanner<GridOptions>;

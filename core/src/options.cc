@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sensepath/core/error.h"
@@ -44,80 +45,108 @@ std::string FormatDouble(double v) {
 }
 
 template <class Int>
+std::string IntegerRange(Int lo, Int hi) {
+  const bool low = lo != std::numeric_limits<Int>::min(), high = hi != std::numeric_limits<Int>::max();
+  if (!low && !high) return "";
+  return "[" + (low ? std::to_string(lo) : std::string("-inf")) + ", " +
+         (high ? std::to_string(hi) : std::string("inf")) + "]";
+}
+
+template <class Int>
+std::string IntegerRangeError(Int v, Int lo, Int hi) {
+  if (v >= lo && v <= hi) return "";
+  return "must be in " + IntegerRange(lo, hi) + ", got " + std::to_string(v);
+}
+
+template <class Int>
 std::string SetInteger(Int* field, const std::string& text, Int lo, Int hi) {
   Int v{};
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
     return "'" + text + "' is not an integer";
-  if (v < lo || v > hi)
-    return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + text;
+  if (std::string error = IntegerRangeError(v, lo, hi); !error.empty()) return error;
   *field = v;
   return "";
+}
+
+std::string RealRangeError(double v, double lo, double hi) {
+  if (!std::isfinite(v)) return "must be a finite number, got " + FormatDouble(v);
+  if (v >= lo && v <= hi) return "";
+  return "must be in [" + FormatDouble(lo) + ", " + FormatDouble(hi) + "], got " + FormatDouble(v);
+}
+
+std::string ChoiceError(const std::string& v, const std::vector<std::string>& choices) {
+  if (choices.empty() || std::find(choices.begin(), choices.end(), v) != choices.end()) return "";
+  std::string all;
+  for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
+  return "'" + v + "' is not one of: " + all;
+}
+
+std::string RealRange(double lo, double hi) {
+  if (std::isinf(lo) && std::isinf(hi)) return "";
+  return "[" + FormatDouble(lo) + ", " + FormatDouble(hi) + "]";
 }
 
 }  // namespace
 
 void OptionSet::Add(const std::string& key, double* field, std::string help, double min,
                     double max) {
-  entries_.push_back({{key, "real", FormatDouble(*field), std::move(help)},
+  entries_.push_back({{key, "real", FormatDouble(*field), std::move(help), RealRange(min, max)},
                       [=](const std::string& text) -> std::string {
                         const std::optional<double> parsed = ParseNumber(text);
                         if (!parsed || !std::isfinite(*parsed))
                           return "'" + text + "' is not a finite number";
-                        const double v = *parsed;
-                        if (v < min || v > max)
-                          return "must be in [" + FormatDouble(min) + ", " + FormatDouble(max) +
-                                 "], got " + text;
-                        *field = v;
+                        if (std::string error = RealRangeError(*parsed, min, max); !error.empty())
+                          return error;
+                        *field = *parsed;
                         return "";
                       },
+                      [=] { return RealRangeError(*field, min, max); },
                       [=] { return nlohmann::json(*field); }});
 }
 
 void OptionSet::Add(const std::string& key, int64_t* field, std::string help, int64_t min,
                     int64_t max) {
-  entries_.push_back({{key, "integer", std::to_string(*field), std::move(help)},
+  entries_.push_back({{key, "integer", std::to_string(*field), std::move(help), IntegerRange(min, max)},
                       [=](const std::string& t) { return SetInteger(field, t, min, max); },
+                      [=] { return IntegerRangeError(*field, min, max); },
                       [=] { return nlohmann::json(*field); }});
 }
 
 void OptionSet::Add(const std::string& key, int* field, std::string help, int min, int max) {
-  entries_.push_back({{key, "integer", std::to_string(*field), std::move(help)},
+  entries_.push_back({{key, "integer", std::to_string(*field), std::move(help), IntegerRange(min, max)},
                       [=](const std::string& t) { return SetInteger(field, t, min, max); },
+                      [=] { return IntegerRangeError(*field, min, max); },
                       [=] { return nlohmann::json(*field); }});
 }
 
 void OptionSet::Add(const std::string& key, bool* field, std::string help) {
-  entries_.push_back({{key, "bool", *field ? "true" : "false", std::move(help)},
+  entries_.push_back({{key, "bool", *field ? "true" : "false", std::move(help), "true|false"},
                       [=](const std::string& t) -> std::string {
                         if (t == "true" || t == "1" || t == "yes" || t == "on") *field = true;
                         else if (t == "false" || t == "0" || t == "no" || t == "off") *field = false;
                         else return "'" + t + "' is not true/false";
                         return "";
                       },
+                      [] { return std::string(); },
                       [=] { return nlohmann::json(*field); }});
 }
 
 void OptionSet::Add(const std::string& key, std::string* field, std::string help,
                     std::vector<std::string> choices) {
-  std::string type = "string";
+  std::string type = "string", range;
   if (!choices.empty()) {
     type = "choice";
-    help += " (";
-    for (size_t i = 0; i < choices.size(); ++i) help += (i ? "|" : "") + choices[i];
-    help += ")";
+    for (size_t i = 0; i < choices.size(); ++i) range += (i ? "|" : "") + choices[i];
+    help += " (" + range + ")";
   }
-  entries_.push_back({{key, type, *field, std::move(help)},
+  entries_.push_back({{key, type, *field, std::move(help), range},
                       [=](const std::string& t) -> std::string {
-                        if (!choices.empty() &&
-                            std::find(choices.begin(), choices.end(), t) == choices.end()) {
-                          std::string all;
-                          for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
-                          return "'" + t + "' is not one of: " + all;
-                        }
+                        if (std::string error = ChoiceError(t, choices); !error.empty()) return error;
                         *field = t;
                         return "";
                       },
+                      [=] { return ChoiceError(*field, choices); },
                       [=] { return nlohmann::json(*field); }});
 }
 
@@ -139,6 +168,12 @@ void OptionSet::Apply(const KeyValues& kv, const std::string& context) const {
     const std::string error = e->set(value);
     if (!error.empty()) throw InputError(context + ": option " + key + ": " + error);
   }
+}
+
+std::string OptionSet::Check() const {
+  for (const Entry& e : entries_)
+    if (std::string error = e.check(); !error.empty()) return "option " + e.info.key + ": " + error;
+  return "";
 }
 
 std::vector<OptionInfo> OptionSet::Describe() const {

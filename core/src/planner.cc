@@ -78,6 +78,7 @@ PlanResult Planner::Plan(const Scenario& scenario, const PlanOptions& options) c
   try {
     scenario.Validate();
     options.Validate();
+    if (const std::string error = OptionsError(); !error.empty()) throw InputError(name_ + ": " + error);
     Budget budget(options);
     result = DoPlan(scenario, options, budget);
     result.stats.time_to_best_s = budget.best_at_s();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "sensepath/core/error.h"
 
 namespace sensepath {
@@ -64,6 +66,34 @@ TEST(Options, ErrorsNameTheKey) {
   EXPECT_NE(ApplyError({{"count", "0"}}).find("count"), std::string::npos);
   EXPECT_NE(ApplyError({{"flag", "maybe"}}).find("flag"), std::string::npos);
   EXPECT_NE(ApplyError({{"mode", "c"}}).find("not one of"), std::string::npos);
+}
+
+TEST(Options, CheckHoldsFieldsSetInCodeToTheDeclaredRanges) {
+  Demo d;
+  OptionSet set;
+  d.Declare(set);
+  EXPECT_EQ(set.Check(), "");
+  d.step = 2.0;
+  EXPECT_EQ(set.Check(), "option step: must be in [0, 1], got 2");
+  d.step = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(set.Check(), "option step: must be a finite number, got nan");
+  d.step = 0.5;
+  d.count = 0;
+  EXPECT_EQ(set.Check(), "option count: must be in [1, inf], got 0");
+  d.count = 3;
+  d.mode = "c";
+  EXPECT_EQ(set.Check(), "option mode: 'c' is not one of: a, b");
+}
+
+TEST(Options, DescribeGivesTheAllowedRange) {
+  Demo d;
+  OptionSet set;
+  d.Declare(set);
+  const auto info = set.Describe();
+  EXPECT_EQ(info[0].range, "[0, 1]");
+  EXPECT_EQ(info[1].range, "[1, inf]");
+  EXPECT_EQ(info[2].range, "true|false");
+  EXPECT_EQ(info[3].range, "a|b");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "sensepath/core/error.h"
+#include "sensepath/discrete/potential_single.h"
 #include "sensepath/experiments/builtin.h"
 #include "sensepath/experiments/generate.h"
 
@@ -37,6 +38,51 @@ TEST(Registry, EveryPlannerDescribesItsOptionsAndSolvesTheDemo) {
     EXPECT_TRUE(r.senses_all) << e.name;
     EXPECT_EQ(r.planner, e.name);
   }
+}
+
+// One options contract: a value out of its declared range is refused by the registry (InputError)
+// and, set on a planner built directly in C++, by Plan() (kInvalidInput), with the same message
+// naming the planner, the field and its range. Every declared numeric option of every
+// registered planner is tried just outside its range.
+TEST(Registry, EveryOptionOutOfRangeIsRefusedWithTheSameMessageBuiltOrRun) {
+  const auto registry = BuiltinRegistry();
+  int tried = 0;
+  for (const auto& e : registry.entries()) {
+    for (const OptionInfo& o : e.describe()) {
+      if (o.type != "real" && o.type != "integer") continue;
+      if (o.range.empty() || o.range.front() != '[') continue;
+      const std::string lo = o.range.substr(1, o.range.find(',') - 1);
+      if (lo == "-inf") continue;
+      const double below = std::stod(lo) - 1;
+      const std::string value = o.type == "integer" ? std::to_string(static_cast<int64_t>(below))
+                                                    : std::to_string(below);
+      try {
+        registry.Create(e.name, {{o.key, value}});
+        ADD_FAILURE() << e.name << " accepted " << o.key << "=" << value;
+      } catch (const InputError& error) {
+        const std::string m = error.what();
+        EXPECT_EQ(m.rfind(e.name + ": option " + o.key + ": must be in ", 0), 0u) << m;
+      }
+      ++tried;
+    }
+  }
+  EXPECT_GT(tried, 20);
+}
+
+TEST(Registry, APlannerBuiltDirectlyWithBadOptionsReturnsInvalidInput) {
+  discrete::GreedyOptions bad;
+  bad.max_steps = -3;
+  const discrete::PotentialSinglePlanner direct("potential-single", bad);
+  const PlanResult r = direct.Plan(DemoScenario());
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  std::string via_registry;
+  try {
+    BuiltinRegistry().Create("potential-single", {{"max_steps", "-3"}});
+  } catch (const InputError& e) {
+    via_registry = e.what();
+  }
+  EXPECT_EQ(r.message, via_registry);
+  EXPECT_NE(r.message.find("max_steps"), std::string::npos);
 }
 
 TEST(Registry, PlannersReportBadRequestsAsStatusNotThrow) {

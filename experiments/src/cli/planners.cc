@@ -19,7 +19,7 @@ Command AddPlannersCommand(CLI::App& parent) {
                 nlohmann::json opts = nlohmann::json::array();
                 for (const auto& o : e.describe())
                   opts.push_back({{"key", o.key}, {"type", o.type}, {"default", o.default_value},
-                                  {"help", o.help}});
+                                  {"help", o.help}, {"range", o.range}});
                 out.push_back({{"name", e.name}, {"description", e.description}, {"options", opts}});
               }
               std::cout << out.dump(2) << "\n";

@@ -1,7 +1,8 @@
 #pragma once
 // Bad input (unreadable file, malformed JSON, out-of-range value) is reported by throwing
 // InputError with a message that names the field; the CLI prints it as one line and exits
-// non-zero. Planners never throw for bad options: they return PlanStatus::kInvalidInput.
+// non-zero. Planners never throw for bad options: Planner::Plan() returns
+// PlanStatus::kInvalidInput with the message PlannerRegistry::Create would have thrown.
 
 #include <stdexcept>
 #include <string>

@@ -28,6 +28,7 @@ struct OptionInfo {
   std::string type;           ///< "real", "integer", "bool", "string" or "choice"
   std::string default_value;  ///< as it would be written after '='
   std::string help;
+  std::string range;  ///< allowed values: "[min, max]", "a|b|c", "true|false", or "" (any)
 };
 
 class OptionSet {
@@ -48,6 +49,10 @@ class OptionSet {
   /// Sets every key of `kv`. Throws InputError naming the key for an unknown key, a malformed
   /// value or one out of range; `context` (the planner name) prefixes the message.
   void Apply(const KeyValues& kv, const std::string& context) const;
+  /// The first bound field whose current value is outside its declared range ("option key:
+  /// must be in [min, max], got v"), or "". This is how a struct set field by field in C++
+  /// is held to the same ranges as one set by key=value.
+  std::string Check() const;
   /// Current values (the defaults, before Apply).
   std::vector<OptionInfo> Describe() const;
   /// Current values as a JSON object (recorded with every experiment run).
@@ -57,6 +62,7 @@ class OptionSet {
   struct Entry {
     OptionInfo info;
     std::function<std::string(const std::string&)> set;  // returns an error or ""
+    std::function<std::string()> check;                  // the current value's error or ""
     std::function<nlohmann::json()> get;
   };
   const Entry* Find(const std::string& key) const;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 
+#include "sensepath/core/options.h"
 #include "sensepath/core/plan_result.h"
 #include "sensepath/core/scenario.h"
 
@@ -79,12 +80,28 @@ class Planner {
   PlanResult Plan(const Scenario& scenario, const PlanOptions& options = {}) const;
 
  private:
+  /// "" when the planner's own options are valid, else the message naming the field.
+  virtual std::string OptionsError() const { return ""; }
   /// Returns path, status, message, stats and details; Plan() fills the rest.
   virtual PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                             Budget& budget) const = 0;
 
   std::string name_;
 };
+
+/// The one check of a planner's Options struct: every field bound by Declare within its declared
+/// range (OptionSet::Check), then the struct's own IsValid for what ties fields together.
+/// Returns "" or the message naming the field and its allowed range.
+template <class OptionsT>
+std::string OptionsError(const OptionsT& options) {
+  OptionsT copy = options;  // Declare binds fields by address
+  OptionSet set;
+  copy.Declare(set);
+  if (std::string error = set.Check(); !error.empty()) return error;
+  std::string error;
+  if (!copy.IsValid(&error)) return error.empty() ? "invalid options" : error;
+  return "";
+}
 
 /// A planner bound to its Options struct, as PlannerRegistry::Add builds it
 /// (PlannerT(name, PlannerT::Options)); a method derives from it and implements DoPlan, reading
@@ -96,8 +113,13 @@ class PlannerWithOptions : public Planner {
   PlannerWithOptions(std::string name, Options options)
       : Planner(std::move(name)), options_(std::move(options)) {}
 
+  const Options& options() const { return options_; }
+
  protected:
   Options options_;
+
+ private:
+  std::string OptionsError() const override { return sensepath::OptionsError(options_); }
 };
 
 /// Re-flies `path` on `scenario` (continuous sensing) and fills result.order, result.visits,

@@ -37,8 +37,8 @@ class PlannerRegistry {
           OptionSet set;
           options.Declare(set);
           set.Apply(kv, name);
-          std::string error;
-          if (!options.IsValid(&error)) throw InputError(name + ": " + error);
+          if (const std::string error = OptionsError(options); !error.empty())
+            throw InputError(name + ": " + error);
           return std::make_unique<PlannerT>(name, options);
         },
         [defaults]() {
@@ -49,7 +49,8 @@ class PlannerRegistry {
         }});
   }
 
-  /// Throws InputError for an unknown name ("unknown planner 'x' (known: ...)") or bad option.
+  /// Throws InputError for an unknown name ("unknown planner 'x' (known: ...)") or a bad option
+  /// (the message Plan() of a planner built directly with those options gives as kInvalidInput).
   std::unique_ptr<Planner> Create(const std::string& name, const KeyValues& options = {}) const;
   const Entry* Find(const std::string& name) const;
   const std::vector<Entry>& entries() const { return entries_; }

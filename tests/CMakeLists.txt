@@ -10,7 +10,10 @@ target_compile_definitions(sensepath_test_support PRIVATE SENSEPATH_SOURCE_DIR="
 sensepath_add_test(core_test
   SOURCES core/angle_test.cc core/footprint_test.cc core/path_test.cc core/sense_test.cc
           core/scenario_test.cc core/options_test.cc core/plan_result_test.cc
+          core/formats_test.cc core/disk_sense_test.cc
   LIBS sensepath::core sensepath_test_support)
+# The format tests read files of the source tree (tests/data, a committed scenario set).
+target_compile_definitions(core_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 sensepath_add_test(discrete_test
   SOURCES discrete/tree_test.cc discrete/potential_single_test.cc discrete/search_test.cc

@@ -28,6 +28,15 @@ Footprint Footprint::Rectangle(double along_track, double cross_track) {
   return f;
 }
 
+Footprint Footprint::Disk(double radius) {
+  if (!std::isfinite(radius) || radius <= 0.0)
+    throw InputError("sensor.radius must be a positive number");
+  Footprint f;
+  f.radius_ = radius;
+  f.reach_ = radius;
+  return f;
+}
+
 Footprint Footprint::Polygon(std::vector<Eigen::Vector2d> vertices) {
   if (vertices.size() < 3) throw InputError("sensor.vertices needs at least 3 vertices");
   for (const auto& v : vertices)
@@ -66,6 +75,7 @@ void Footprint::Build() {
 }
 
 bool Footprint::Contains(const Eigen::Vector2d& p, double slack) const {
+  if (is_disk()) return p.norm() <= radius_ + slack;
   if (is_rectangle_)  // the exact test of §3.1.3, no rounding from the normals
     return std::abs(p.x()) <= along_ / 2.0 + slack && std::abs(p.y()) <= cross_ / 2.0 + slack;
   for (size_t i = 0; i < normals_.size(); ++i)
@@ -74,6 +84,7 @@ bool Footprint::Contains(const Eigen::Vector2d& p, double slack) const {
 }
 
 double Footprint::DistanceTo(const Eigen::Vector2d& p) const {
+  if (is_disk()) return std::max(0.0, p.norm() - radius_);
   if (Contains(p)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   const size_t n = vertices_.size();

@@ -1,5 +1,6 @@
 #include "sensepath/core/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -30,9 +31,9 @@ double Number(const json& j, const std::string& key, const std::string& where) {
   return d;
 }
 
-Eigen::Vector2d Point(const json& j, const std::string& where) {
+Eigen::Vector2d Point(const json& j, const std::string& where, const std::string& alternative = "") {
   if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
-    throw InputError(where + " must be an [x, y] pair of numbers");
+    throw InputError(where + " must be an [x, y] pair of numbers" + alternative);
   Eigen::Vector2d p(j[0].get<double>(), j[1].get<double>());
   if (!p.allFinite()) throw InputError(where + " must be finite");
   return p;
@@ -64,8 +65,23 @@ std::vector<double> Numbers(const std::string& line, size_t count, const std::st
 
 }  // namespace
 
+bool Scenario::has_regions() const {
+  for (double r : regions)
+    if (r > 0.0) return true;
+  return false;
+}
+
+bool Scenario::uses_sensor() const {
+  for (size_t i = 0; i < targets.size(); ++i)
+    if (!(region(i) > 0.0)) return true;
+  return false;
+}
+
 void Scenario::Validate() const {
   const std::string where = id.empty() ? "scenario" : id;
+  if (free_start && !closed())
+    throw InputError(where + ": free start on an open tour: only a closed tour "
+                     "(\"tour\": \"closed\") may leave vehicle.x, y and heading out");
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.heading))
     throw InputError(where + ": vehicle pose must be finite");
   if (!std::isfinite(vehicle.turn_radius) || vehicle.turn_radius <= 0.0)
@@ -77,22 +93,58 @@ void Scenario::Validate() const {
   for (size_t i = 0; i < targets.size(); ++i)
     if (!targets[i].allFinite())
       throw InputError(where + ": targets[" + std::to_string(i) + "] must be finite");
+  if (!regions.empty() && regions.size() != targets.size())
+    throw InputError(where + ": regions must be empty or hold one radius per target");
+  for (size_t i = 0; i < regions.size(); ++i)
+    if (!std::isfinite(regions[i]) || regions[i] < 0.0)
+      throw InputError(where + ": targets[" + std::to_string(i) +
+                       "] region radius must be a positive number");
+}
+
+double LengthScale(const Scenario& s) {
+  double scale = s.vehicle.turn_radius;
+  const auto grow = [&](double v) { scale = std::max(scale, std::abs(v)); };
+  grow(s.start.x);
+  grow(s.start.y);
+  for (const auto& t : s.targets) {
+    grow(t.x());
+    grow(t.y());
+  }
+  for (double r : s.regions) grow(r);
+  return scale;
 }
 
 Scenario ScenarioFromJson(const json& j) {
   if (!j.is_object()) throw InputError("scenario must be a JSON object");
-  CheckKeys(j, "scenario", {"id", "vehicle", "sensor", "targets"});
+  CheckKeys(j, "scenario", {"id", "tour", "vehicle", "sensor", "targets"});
   Scenario s;
   if (j.contains("id")) {
     if (j["id"].is_string()) s.id = j["id"].get<std::string>();
     else if (j["id"].is_number_integer()) s.id = std::to_string(j["id"].get<int64_t>());
     else throw InputError("scenario.id must be a string or an integer");
   }
+  if (j.contains("tour")) {
+    const json& t = j["tour"];
+    if (t == "open") s.tour = Tour::kOpen;
+    else if (t == "closed") s.tour = Tour::kClosed;
+    else throw InputError("scenario.tour must be \"open\" or \"closed\", not " + t.dump());
+  }
   if (!j.contains("vehicle")) throw InputError("scenario.vehicle is missing");
   const json& v = j["vehicle"];
   if (!v.is_object()) throw InputError("vehicle must be an object");
   CheckKeys(v, "vehicle", {"x", "y", "heading", "turn_radius", "speed"});
-  s.start = {Number(v, "x", "vehicle"), Number(v, "y", "vehicle"), Number(v, "heading", "vehicle")};
+  // A closed tour may leave its whole start pose out (free start); anything else needs all of it.
+  const bool any_pose = v.contains("x") || v.contains("y") || v.contains("heading");
+  if (!any_pose && s.closed()) {
+    s.free_start = true;
+  } else {
+    for (const char* key : {"x", "y", "heading"})
+      if (!v.contains(key))
+        throw InputError(std::string("vehicle.") + key + " is missing" +
+                         (s.closed() ? " (a closed tour gives all of x, y and heading, or none: a free start)"
+                                     : " (only a closed tour may leave its start free)"));
+    s.start = {Number(v, "x", "vehicle"), Number(v, "y", "vehicle"), Number(v, "heading", "vehicle")};
+  }
   if (v.contains("turn_radius")) s.vehicle.turn_radius = Number(v, "turn_radius", "vehicle");
   if (v.contains("speed")) s.vehicle.speed = Number(v, "speed", "vehicle");
 
@@ -113,14 +165,33 @@ Scenario ScenarioFromJson(const json& j) {
       for (size_t i = 0; i < f["vertices"].size(); ++i)
         vs.push_back(Point(f["vertices"][i], "sensor.vertices[" + std::to_string(i) + "]"));
       s.sensor = Footprint::Polygon(std::move(vs));
+    } else if (type == "disk") {
+      CheckKeys(f, "sensor", {"type", "radius"});
+      s.sensor = Footprint::Disk(Number(f, "radius", "sensor"));
     } else {
-      throw InputError("sensor.type must be \"rectangle\" or \"polygon\", not \"" + type + "\"");
+      throw InputError("sensor.type must be \"rectangle\", \"polygon\" or \"disk\", not \"" + type + "\"");
     }
   }
   if (!j.contains("targets") || !j["targets"].is_array())
-    throw InputError("scenario.targets must be an array of [x, y] pairs");
-  for (size_t i = 0; i < j["targets"].size(); ++i)
-    s.targets.push_back(Point(j["targets"][i], "targets[" + std::to_string(i) + "]"));
+    throw InputError("scenario.targets must be an array of [x, y] or [x, y, r] arrays");
+  for (size_t i = 0; i < j["targets"].size(); ++i) {
+    const json& t = j["targets"][i];
+    const std::string where = "targets[" + std::to_string(i) + "]";
+    if (t.is_array() && t.size() == 3) {
+      if (!t[0].is_number() || !t[1].is_number() || !t[2].is_number())
+        throw InputError(where + " must be an [x, y, r] triple of numbers");
+      s.targets.emplace_back(t[0].get<double>(), t[1].get<double>());
+      if (!s.targets.back().allFinite()) throw InputError(where + " must be finite");
+      const double r = t[2].get<double>();
+      if (!std::isfinite(r) || r <= 0.0)
+        throw InputError(where + ": region radius r must be a positive number");
+      s.regions.resize(i, 0.0);
+      s.regions.push_back(r);
+    } else {
+      s.targets.push_back(Point(t, where, " or [x, y, r]"));
+    }
+  }
+  if (!s.regions.empty()) s.regions.resize(s.targets.size(), 0.0);
   s.Validate();
   return s;
 }
@@ -128,9 +199,18 @@ Scenario ScenarioFromJson(const json& j) {
 json ScenarioToJson(const Scenario& s) {
   json j;
   if (!s.id.empty()) j["id"] = s.id;
-  j["vehicle"] = {{"x", s.start.x}, {"y", s.start.y}, {"heading", s.start.heading},
-                  {"turn_radius", s.vehicle.turn_radius}, {"speed", s.vehicle.speed}};
-  if (s.sensor.is_rectangle()) {
+  // Only what differs from the thesis's problem is written, so that every file written before
+  // closed tours and regions existed is written again byte for byte.
+  if (s.closed()) j["tour"] = "closed";
+  if (s.free_start) {
+    j["vehicle"] = {{"turn_radius", s.vehicle.turn_radius}, {"speed", s.vehicle.speed}};
+  } else {
+    j["vehicle"] = {{"x", s.start.x}, {"y", s.start.y}, {"heading", s.start.heading},
+                    {"turn_radius", s.vehicle.turn_radius}, {"speed", s.vehicle.speed}};
+  }
+  if (s.sensor.is_disk()) {
+    j["sensor"] = {{"type", "disk"}, {"radius", s.sensor.radius()}};
+  } else if (s.sensor.is_rectangle()) {
     j["sensor"] = {{"type", "rectangle"},
                    {"along_track", s.sensor.along_track()},
                    {"cross_track", s.sensor.cross_track()}};
@@ -140,7 +220,11 @@ json ScenarioToJson(const Scenario& s) {
     j["sensor"] = {{"type", "polygon"}, {"vertices", vs}};
   }
   json ts = json::array();
-  for (const auto& t : s.targets) ts.push_back({t.x(), t.y()});
+  for (size_t i = 0; i < s.targets.size(); ++i) {
+    const auto& t = s.targets[i];
+    if (s.region(i) > 0.0) ts.push_back({t.x(), t.y(), s.region(i)});
+    else ts.push_back({t.x(), t.y()});
+  }
   j["targets"] = ts;
   return j;
 }
@@ -225,7 +309,51 @@ std::vector<Scenario> ParseTargetsTxt(const std::string& text, const std::string
   return out;
 }
 
-std::vector<Scenario> ReadScenarios(const std::string& path) {
+Scenario ParseDtspn(const std::string& text, const std::string& source, double turn_radius) {
+  if (!std::isfinite(turn_radius) || turn_radius <= 0.0)
+    throw InputError(source + ": the DTSPN turn radius must be a positive number");
+  Scenario s;
+  s.id = source;
+  s.tour = Tour::kClosed;
+  s.free_start = true;
+  s.vehicle.turn_radius = turn_radius;
+  s.vehicle.speed = 1.0;
+  std::stringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (Trim(line).empty()) continue;
+    const std::string where = source + ":" + std::to_string(n);
+    std::stringstream fields(line);
+    std::vector<double> v;
+    for (std::string item; fields >> item;) {
+      const std::optional<double> x = ParseNumber(item);
+      if (!x) throw InputError(where + ": '" + Trim(line) + "' is not an \"x y r\" line of numbers");
+      if (!std::isfinite(*x)) throw InputError(where + ": non-finite number in '" + Trim(line) + "'");
+      v.push_back(*x);
+    }
+    if (v.size() != 3)
+      throw InputError(where + ": expected 3 numbers \"x y r\", got '" + Trim(line) + "'");
+    if (v[2] <= 0.0)
+      throw InputError(where + ": region radius r must be positive, got '" + Trim(line) + "'");
+    s.targets.emplace_back(v[0], v[1]);
+    s.regions.push_back(v[2]);
+  }
+  if (s.targets.empty()) throw InputError(source + ": no regions (expected \"x y r\" lines)");
+  if (s.targets.size() > 64) throw InputError(source + ": at most 64 regions are supported");
+  s.Validate();
+  return s;
+}
+
+ScenarioFormat ScenarioFormatFromString(const std::string& name, const std::string& field) {
+  if (name == "auto") return ScenarioFormat::kAuto;
+  if (name == "json") return ScenarioFormat::kJson;
+  if (name == "targets") return ScenarioFormat::kTargets;
+  if (name == "dtspn") return ScenarioFormat::kDtspn;
+  throw InputError(field + " must be auto, json, targets or dtspn, not '" + name + "'");
+}
+
+std::vector<Scenario> ReadScenarios(const std::string& path, ScenarioFormat format,
+                                    double turn_radius) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open scenario file '" + path + "'");
   std::stringstream buffer;
@@ -233,13 +361,23 @@ std::vector<Scenario> ReadScenarios(const std::string& path) {
   const std::string text = buffer.str();
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(path + ": empty scenario file");
+  switch (format) {
+    case ScenarioFormat::kDtspn:
+      return {ParseDtspn(text, path, turn_radius)};
+    case ScenarioFormat::kJson:
+      return ParseScenarioJson(text, path);
+    case ScenarioFormat::kTargets:
+      return ParseTargetsTxt(text, path);
+    case ScenarioFormat::kAuto:
+      break;
+  }
   if (text[first] == '{') return ParseScenarioJson(text, path);
   if (text[first] == '[') throw InputError(path + ": expected a JSON object, not an array");
   return ParseTargetsTxt(text, path);
 }
 
-Scenario ReadScenario(const std::string& path) {
-  auto all = ReadScenarios(path);
+Scenario ReadScenario(const std::string& path, ScenarioFormat format, double turn_radius) {
+  auto all = ReadScenarios(path, format, turn_radius);
   if (all.size() != 1)
     throw InputError(path + ": holds " + std::to_string(all.size()) +
                      " scenarios; one is expected here");
@@ -257,6 +395,9 @@ std::string ScenariosToTargetsTxt(const std::vector<Scenario>& scenarios) {
   out << std::setprecision(17);
   for (size_t k = 0; k < scenarios.size(); ++k) {
     const auto& s = scenarios[k];
+    const std::string where = s.id.empty() ? "scenario" : s.id;
+    if (s.closed()) throw InputError(where + ": targets.txt cannot hold a closed tour");
+    if (s.has_regions()) throw InputError(where + ": targets.txt cannot hold disk regions");
     out << s.start.x << "," << s.start.y << "," << s.start.heading << "\n" << s.targets.size() << "\n";
     for (const auto& t : s.targets) out << t.x() << "," << t.y() << "\n";
     out << k << "\n";

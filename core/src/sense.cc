@@ -15,9 +15,69 @@ constexpr double kRootTolerance = 1e-7;
 
 }  // namespace
 
+std::optional<double> FirstWithin(const Pose& pose, SegmentKind kind, double length,
+                                  double turn_radius, const Eigen::Vector2d& target, double radius,
+                                  double slack) {
+  const double r = radius + slack;
+  const Eigen::Vector2d d0 = pose.position() - target;
+  const double c = d0.squaredNorm() - r * r;
+  if (c <= 0.0) return 0.0;
+  if (!(length > 0.0)) return std::nullopt;
+  const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
+  if (kind == SegmentKind::kStraight) {
+    // |d0 + s u|^2 = r^2: s^2 + 2 b s + c = 0 with b = u.d0. With c > 0 both roots have the sign
+    // of -b, so only an approach (b < 0) enters; the smaller root, in the form that does not
+    // cancel, is c / (-b + sqrt(b^2 - c)).
+    const double b = ch * d0.x() + sh * d0.y();
+    const double disc = b * b - c;
+    if (b >= 0.0 || disc < 0.0) return std::nullopt;
+    const double s = c / (-b + std::sqrt(disc));
+    if (s <= length) return s;
+    return std::nullopt;
+  }
+  const double sigma = kind == SegmentKind::kLeft ? 1.0 : -1.0;
+  const double R = turn_radius;
+  // Turn centre, and the vehicle's bearing from it: theta(u) = a0 + sigma u after turning u.
+  const Eigen::Vector2d centre(pose.x - sigma * R * sh, pose.y + sigma * R * ch);
+  const Eigen::Vector2d w = target - centre;
+  const double d = w.norm();
+  if (d < 1e-12 * R) return std::nullopt;  // the distance stays R > r: never within
+  const double k = (R * R + d * d - r * r) / (2.0 * R * d);
+  if (k > 1.0) return std::nullopt;   // the circle never comes within r
+  if (k <= -1.0) return 0.0;          // always within (not reached: c > 0 above)
+  const double beta = std::acos(k);
+  const double a0 = std::atan2(pose.y - centre.y(), pose.x - centre.x());
+  const double phi = std::atan2(w.y(), w.x());
+  // Within while |theta - phi| <= beta (mod 2 pi); theta, moving in direction sigma, enters at
+  // phi - sigma beta.
+  const double u = WrapTwoPi(sigma * (phi - a0) - beta);
+  if (u * R <= length) return u * R;
+  return std::nullopt;
+}
+
+bool SensedAt(const Scenario& scenario, size_t target, const Pose& pose, double slack) {
+  const Eigen::Vector2d& t = scenario.targets[target];
+  if (const double r = scenario.region(target); r > 0.0)
+    return (pose.position() - t).norm() <= r + slack;
+  return scenario.sensor.Contains(pose.ToBody(t), slack);
+}
+
+std::optional<double> FirstSensing(const Pose& pose, SegmentKind kind, double length,
+                                   double turn_radius, const Scenario& scenario, size_t target,
+                                   double slack) {
+  const Eigen::Vector2d& t = scenario.targets[target];
+  if (const double r = scenario.region(target); r > 0.0)
+    return FirstWithin(pose, kind, length, turn_radius, t, r, slack);
+  return FirstSensing(pose, kind, length, turn_radius, scenario.sensor, t, slack);
+}
+
 std::optional<double> FirstSensing(const Pose& pose, SegmentKind kind, double length,
                                    double turn_radius, const Footprint& sensor,
                                    const Eigen::Vector2d& target, double slack) {
+  // A disk centred under the vehicle contains the target exactly when the vehicle is within
+  // its radius of it, whatever the heading.
+  if (sensor.is_disk())
+    return FirstWithin(pose, kind, length, turn_radius, target, sensor.radius(), slack);
   const Eigen::Vector2d q0 = pose.ToBody(target);
   if (sensor.Contains(q0, slack)) return 0.0;
   if (!(length > 0.0)) return std::nullopt;
@@ -80,12 +140,11 @@ std::vector<std::optional<double>> Sense(const Scenario& scenario, const Path& p
   Pose pose = path.start();
   double s0 = 0.0;
   for (size_t t = 0; t < scenario.targets.size(); ++t)
-    if (scenario.sensor.Contains(pose.ToBody(scenario.targets[t]), slack)) first[t] = 0.0;
+    if (SensedAt(scenario, t, pose, slack)) first[t] = 0.0;
   for (const Segment& seg : path.segments()) {
     for (size_t t = 0; t < scenario.targets.size(); ++t) {
       if (first[t]) continue;
-      if (auto s = FirstSensing(pose, seg.kind, seg.length, path.turn_radius(), scenario.sensor,
-                                scenario.targets[t], slack))
+      if (auto s = FirstSensing(pose, seg.kind, seg.length, path.turn_radius(), scenario, t, slack))
         first[t] = s0 + *s;
     }
     pose = Advance(pose, seg.kind, seg.length, path.turn_radius());

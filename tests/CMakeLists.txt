@@ -1,16 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc support/cli.cc)
+add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc support/cli.cc
+            support/dtspn.cc)
 target_include_directories(sensepath_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sensepath_test_support PUBLIC sensepath::experiments GTest::gtest)
 # The end-to-end fixture (support/cli.h) finds configs and scripts in the source tree.
 target_compile_definitions(sensepath_test_support PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(sensepath_test_support PUBLIC sensepath::dubins)
 
 sensepath_add_test(core_test
   SOURCES core/angle_test.cc core/footprint_test.cc core/path_test.cc core/sense_test.cc
           core/scenario_test.cc core/options_test.cc core/plan_result_test.cc
-          core/formats_test.cc core/disk_sense_test.cc
+          core/formats_test.cc core/disk_sense_test.cc core/verify_test.cc
   LIBS sensepath::core sensepath_test_support)
 # The format tests read files of the source tree (tests/data, a committed scenario set).
 target_compile_definitions(core_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -21,7 +23,7 @@ sensepath_add_test(discrete_test
 
 sensepath_add_test(experiments_test
   SOURCES experiments/registry_test.cc experiments/svg_test.cc experiments/landscape_test.cc
-          experiments/stats_test.cc experiments/runner_test.cc
+          experiments/stats_test.cc experiments/runner_test.cc experiments/capabilities_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
 # OMPL is the Dubins oracle. Only libompl itself is linked (OMPL_LIBRARIES also lists Boost
@@ -30,6 +32,7 @@ find_package(ompl REQUIRED)
 list(GET OMPL_LIBRARIES 0 SENSEPATH_OMPL_LIBRARY)
 sensepath_add_test(dubins_test
   SOURCES dubins/dubins_path_test.cc dubins/attack_heading_test.cc dubins/planners_test.cc
+          dubins/dtspn_tours_test.cc
   LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
 target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
 

@@ -58,6 +58,46 @@ bool Budget::NodesExceeded(int64_t live_nodes, int64_t bytes_per_node) const {
          static_cast<double>(live_nodes) * static_cast<double>(bytes_per_node) >= memory_limit_bytes_;
 }
 
+std::string Capabilities::Missing(const Scenario& scenario) const {
+  if (scenario.closed() && !closed_tours) return "closed tours are not supported";
+  if (scenario.free_start && !free_start)
+    return "a free start (a closed tour without a start pose) is not supported";
+  if (!scenario.closed() && !open_paths) return "open paths are not supported";
+  if (scenario.has_regions() && !disk_regions)
+    return "disk regions (targets [x, y, r]) are not supported";
+  if (scenario.uses_sensor()) {
+    if (scenario.sensor.is_disk() && !disk_sensor) return "disk sensors are not supported";
+    if (!scenario.sensor.is_disk() && !footprints)
+      return "rectangle and polygon sensors are not supported";
+  }
+  return "";
+}
+
+nlohmann::json Capabilities::ToJson() const {
+  return {{"open_paths", open_paths}, {"closed_tours", closed_tours}, {"free_start", free_start},
+          {"footprints", footprints}, {"disk_sensor", disk_sensor}, {"disk_regions", disk_regions}};
+}
+
+std::string Capabilities::ToString() const {
+  std::string out;
+  const auto add = [&](bool served, const char* what) {
+    if (served) out += (out.empty() ? "" : ", ") + std::string(what);
+  };
+  add(open_paths, "open paths");
+  add(closed_tours, "closed tours");
+  add(free_start, "free start");
+  add(footprints, "footprints");
+  add(disk_sensor, "disk sensor");
+  add(disk_regions, "disk regions");
+  return out;
+}
+
+bool ReturnsToStart(const Path& path, double scale) {
+  const Pose a = path.start(), b = path.end();
+  return std::hypot(b.x - a.x, b.y - a.y) <= 1e-9 * scale &&
+         std::abs(WrapPi(b.heading - a.heading)) <= 1e-9;
+}
+
 void FillFromPath(const Scenario& scenario, PlanResult& result) {
   result.turn_radius = scenario.vehicle.turn_radius;
   result.length = result.path.length();
@@ -70,6 +110,7 @@ void FillFromPath(const Scenario& scenario, PlanResult& result) {
   result.visits.clear();
   for (int i : idx) result.visits.push_back({i, *first[i], *first[i] / scenario.vehicle.speed});
   result.senses_all = idx.size() == first.size();
+  result.closes = !scenario.closed() || ReturnsToStart(result.path, LengthScale(scenario));
 }
 
 PlanResult Planner::Plan(const Scenario& scenario, const PlanOptions& options) const {
@@ -79,6 +120,8 @@ PlanResult Planner::Plan(const Scenario& scenario, const PlanOptions& options) c
     scenario.Validate();
     options.Validate();
     if (const std::string error = OptionsError(); !error.empty()) throw InputError(name_ + ": " + error);
+    if (const std::string missing = capabilities_.Missing(scenario); !missing.empty())
+      throw InputError(name_ + ": " + missing);
     Budget budget(options);
     result = DoPlan(scenario, options, budget);
     result.stats.time_to_best_s = budget.best_at_s();
@@ -96,9 +139,12 @@ PlanResult Planner::Plan(const Scenario& scenario, const PlanOptions& options) c
   }
   result.planner = name_;
   FillFromPath(scenario, result);
-  if (!result.senses_all && (result.status == PlanStatus::kOk)) {
+  if (result.status == PlanStatus::kOk && !result.senses_all) {
     result.status = PlanStatus::kFailed;
     result.message = "the returned path does not sense every target";
+  } else if (result.status == PlanStatus::kOk && !result.closes) {
+    result.status = PlanStatus::kFailed;
+    result.message = "the closed tour does not return to its start pose";
   }
   result.stats.wall_s = std::chrono::duration<double>(Budget::Clock::now() - t0).count();
   return result;

@@ -9,16 +9,24 @@
 namespace sensepath::discrete {
 
 void RegisterDiscretePlanners(PlannerRegistry& registry) {
+  // The greedy walks and the branching sense through Footprint::Contains and core's
+  // FirstSensing, which hold for a disk sensor too. The tree's sensing reads the one scenario
+  // sensor for every target, so none of them serves targets with disk regions; LRTA* and
+  // optimal may use the step table, which is built for polygons only.
+  const Capabilities any_sensor{.disk_sensor = true};
   registry.Add<PotentialSinglePlanner>(
-      "potential-single", "single-source potential field: greedy to the nearest target (§3.3.1)");
+      "potential-single", "single-source potential field: greedy to the nearest target (§3.3.1)",
+      any_sensor);
   registry.Add<PotentialMultiPlanner>(
-      "potential-multi", "multi-source potential field F = sum (1 + cos g_i) d_i (§3.3.2)");
+      "potential-multi", "multi-source potential field F = sum (1 + cos g_i) d_i (§3.3.2)",
+      any_sensor);
   registry.Add<BranchPlanner>(
-      "branch-single", "random branching from the single-source path (§3.4, Algorithm 2)");
+      "branch-single", "random branching from the single-source path (§3.4, Algorithm 2)",
+      any_sensor);
   BranchOptions multi;
   multi.field = "multi";
   registry.Add<BranchPlanner>(
-      "branch-multi", "random branching from the multi-source path (§3.4)", multi);
+      "branch-multi", "random branching from the multi-source path (§3.4)", multi, any_sensor);
   registry.Add<LrtaPlanner>("lrta", "LRTA* tree search until no heuristic changes (§3.5)");
   LrtaOptions nilrta;
   nilrta.stop = "run_limit";

@@ -126,7 +126,7 @@ void ReadVehicleAndSensor(const json& spec, const std::string& where, GenerateOp
 
 std::vector<Scenario> ReadSource(const json& src, const std::string& where,
                                  const std::string& base_dir) {
-  CheckKeys(src, where, {"file", "generate", "limit", "name"});
+  CheckKeys(src, where, {"file", "format", "turn_radius", "generate", "limit", "name"});
   const bool has_file = src.contains("file"), has_gen = src.contains("generate");
   if (has_file == has_gen) throw InputError(where + "file: give exactly one of 'file' or 'generate'");
   std::vector<Scenario> out;
@@ -135,13 +135,28 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
     if (!src["file"].is_string()) throw InputError(where + "file: expected a path");
     fs::path p = src["file"].get<std::string>();
     if (p.is_relative()) p = fs::path(base_dir) / p;
+    // A DTSPN instance is read only when asked for, with its turn radius (as the CLI's --format).
+    ScenarioFormat format = ScenarioFormat::kAuto;
+    if (src.contains("format")) {
+      if (!src["format"].is_string()) throw InputError(where + "format: expected a string");
+      format = ScenarioFormatFromString(src["format"].get<std::string>(), where + "format");
+    }
+    double turn_radius = 0.0;
+    if (src.contains("turn_radius") != (format == ScenarioFormat::kDtspn))
+      throw InputError(where + "turn_radius: given with format: dtspn, and only then");
+    if (src.contains("turn_radius")) {
+      turn_radius = Number(src["turn_radius"], where + "turn_radius");
+      if (turn_radius <= 0.0) throw InputError(where + "turn_radius: must be positive");
+    }
     try {
-      out = ReadScenarios(p.string());
+      out = ReadScenarios(p.string(), format, turn_radius);
     } catch (const InputError& e) {
       throw InputError(where + "file: " + e.what());
     }
     if (prefix.empty()) prefix = p.stem().string();
   } else {
+    if (src.contains("format") || src.contains("turn_radius"))
+      throw InputError(where + "format: applies to a scenario file only");
     const json& g = src["generate"];
     const std::string gw = where + "generate.";
     CheckKeys(g, gw, {"targets", "count", "seed", "world_rt", "vehicle", "sensor"});

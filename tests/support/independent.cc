@@ -17,7 +17,11 @@ std::string IndependentCheck(const Scenario& scenario, const PlanResult& plan) {
     const double c = std::cos(heading), s = std::sin(heading);
     for (size_t i = 0; i < scenario.targets.size(); ++i) {
       const double dx = scenario.targets[i].x() - x, dy = scenario.targets[i].y() - y;
-      if (scenario.sensor.Contains({c * dx + s * dy, -s * dx + c * dy}, tolerance)) seen[i] = true;
+      if (const double r = scenario.region(i); r > 0.0) {
+        if (std::hypot(dx, dy) <= r + tolerance) seen[i] = true;
+      } else if (scenario.sensor.Contains({c * dx + s * dy, -s * dx + c * dy}, tolerance)) {
+        seen[i] = true;
+      }
     }
   };
   // Own integration of the kinematics: centre-of-turn form, not the chord form of core. Poses
@@ -29,10 +33,11 @@ std::string IndependentCheck(const Scenario& scenario, const PlanResult& plan) {
   constexpr double kSampleTolerance = 1e-6, kClaimTolerance = 1e-5;
   double x = plan.path.start().x, y = plan.path.start().y, h = plan.path.start().heading;
   const double r = plan.path.turn_radius();
+  const double sub_step = r / 1700.0;  // 1 ft at the thesis's turn radius
   look(x, y, h, kSampleTolerance);
   double at = 0.0;  // arc length at the segment's start
   for (const Segment& seg : plan.path.segments()) {
-    const int n = std::max(1, static_cast<int>(std::ceil(seg.length)));
+    const int n = std::max(1, static_cast<int>(std::ceil(seg.length / sub_step)));
     std::vector<std::pair<double, double>> samples;  // (arc length into the segment, tolerance)
     for (int k = 1; k <= n; ++k) samples.emplace_back(seg.length * k / n, kSampleTolerance);
     for (const Visit& v : plan.visits)
@@ -54,6 +59,13 @@ std::string IndependentCheck(const Scenario& scenario, const PlanResult& plan) {
   }
   for (size_t i = 0; i < seen.size(); ++i)
     if (!seen[i]) return "target " + std::to_string(i) + " never inside the footprint";
+  if (scenario.closed()) {
+    const Pose& s0 = plan.path.start();
+    const double scale = std::max({r, std::abs(s0.x), std::abs(s0.y)});
+    if (std::hypot(x - s0.x, y - s0.y) > 1e-7 * scale ||
+        std::abs(std::remainder(h - s0.heading, 2.0 * M_PI)) > 1e-7)
+      return "the closed tour does not end at its start pose";
+  }
   return "";
 }
 

@@ -61,7 +61,9 @@ struct PlanResult {
 
   /// True when the path senses every target (whatever the status).
   bool senses_all = false;
-  bool usable() const { return senses_all && status != PlanStatus::kInvalidInput; }
+  /// False when the scenario is a closed tour and the path does not end at its start pose.
+  bool closes = true;
+  bool usable() const { return senses_all && closes && status != PlanStatus::kInvalidInput; }
 };
 
 /// JSON of schema sensepath.plan/1 (DESIGN.md).

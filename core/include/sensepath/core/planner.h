@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sensepath/core/options.h"
@@ -35,6 +36,29 @@ struct PlanOptions {
   double step_length(double turn_radius) const { return step_rad * turn_radius; }
   /// Throws InputError naming the field.
   void Validate() const;
+};
+
+/// What a planner serves beyond its options: the kinds of tour, start and sensing it can plan
+/// for. Planner::Plan() refuses a scenario that needs anything else with kInvalidInput and one
+/// line saying what ("lrta: closed tours are not supported"), so no planner silently plans the
+/// wrong problem. The defaults are what every planner of the thesis serves: open paths from a
+/// given start, targets sensed by a rectangle or polygon footprint. Declare only what a test
+/// shows the planner serves (the registry's conformance test plans every declared capability).
+struct Capabilities {
+  bool open_paths = true;     ///< "tour": "open"
+  bool closed_tours = false;  ///< "tour": "closed", with a given start pose
+  bool free_start = false;    ///< a closed tour without a start pose (the planner picks it)
+  bool footprints = true;     ///< targets sensed by a rectangle or polygon sensor
+  bool disk_sensor = false;   ///< targets sensed by a disk sensor ({"type": "disk"})
+  bool disk_regions = false;  ///< targets with their own disk region ([x, y, r])
+
+  /// "" when these serve `scenario`, else the first thing missing ("closed tours are not
+  /// supported").
+  std::string Missing(const Scenario& scenario) const;
+  /// {"open_paths": true, ...}, for `planners --json`.
+  nlohmann::json ToJson() const;
+  /// "open paths, footprints, disk sensor" (what is served), for listings.
+  std::string ToString() const;
 };
 
 /// The memory limit of a plan that sets none: 60 % of the machine's physical memory (the rest
@@ -69,12 +93,14 @@ class Budget {
 
 class Planner {
  public:
-  explicit Planner(std::string name) : name_(std::move(name)) {}
+  explicit Planner(std::string name, Capabilities capabilities = {})
+      : name_(std::move(name)), capabilities_(capabilities) {}
   virtual ~Planner() = default;
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
   const std::string& name() const { return name_; }
+  const Capabilities& capabilities() const { return capabilities_; }
 
   /// Plans a path that senses every target of `scenario`. Never throws.
   PlanResult Plan(const Scenario& scenario, const PlanOptions& options = {}) const;
@@ -87,6 +113,7 @@ class Planner {
                             Budget& budget) const = 0;
 
   std::string name_;
+  Capabilities capabilities_;
 };
 
 /// The one check of a planner's Options struct: every field bound by Declare within its declared
@@ -104,14 +131,14 @@ std::string OptionsError(const OptionsT& options) {
 }
 
 /// A planner bound to its Options struct, as PlannerRegistry::Add builds it
-/// (PlannerT(name, PlannerT::Options)); a method derives from it and implements DoPlan, reading
-/// options_.
+/// (PlannerT(name, PlannerT::Options, Capabilities)); a method derives from it and implements
+/// DoPlan, reading options_.
 template <class OptionsT>
 class PlannerWithOptions : public Planner {
  public:
   using Options = OptionsT;
-  PlannerWithOptions(std::string name, Options options)
-      : Planner(std::move(name)), options_(std::move(options)) {}
+  PlannerWithOptions(std::string name, Options options, Capabilities capabilities = {})
+      : Planner(std::move(name), capabilities), options_(std::move(options)) {}
 
   const Options& options() const { return options_; }
 
@@ -123,7 +150,11 @@ class PlannerWithOptions : public Planner {
 };
 
 /// Re-flies `path` on `scenario` (continuous sensing) and fills result.order, result.visits,
-/// result.senses_all, result.length and result.turn_radius.
+/// result.senses_all, result.closes, result.length and result.turn_radius.
 void FillFromPath(const Scenario& scenario, PlanResult& result);
+
+/// Whether `path` ends at its start pose: position within 1e-9 `scale` and heading within
+/// 1e-9 rad (the closing condition of a closed tour; scale is LengthScale of the scenario).
+bool ReturnsToStart(const Path& path, double scale);
 
 }  // namespace sensepath

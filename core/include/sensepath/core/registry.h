@@ -21,32 +21,41 @@ class PlannerRegistry {
     std::string description;  ///< one line
     std::function<std::unique_ptr<Planner>(const KeyValues&)> create;
     std::function<std::vector<OptionInfo>()> describe;
+    Capabilities capabilities;  ///< what the planner serves (Planner::capabilities())
   };
 
-  /// Registers PlannerT, constructed as PlannerT(name, options). PlannerT::Options must have
-  /// Declare(OptionSet&) and IsValid(std::string*). `defaults` lets two names share a class
-  /// with different presets (lrta / nilrta).
+  /// Registers PlannerT, constructed as PlannerT(name, options, capabilities). PlannerT::Options
+  /// must have Declare(OptionSet&) and IsValid(std::string*). `defaults` lets two names share a
+  /// class with different presets (lrta / nilrta). `capabilities` declares what the planner
+  /// serves beyond open paths with footprint sensors (closed tours, free start, disk sensor,
+  /// disk regions); Plan() refuses the rest.
   template <class PlannerT>
   void Add(const std::string& name, const std::string& description,
-           typename PlannerT::Options defaults = {}) {
+           typename PlannerT::Options defaults = {}, Capabilities capabilities = {}) {
     using Options = typename PlannerT::Options;
     AddEntry(Entry{
         name, description,
-        [name, defaults](const KeyValues& kv) -> std::unique_ptr<Planner> {
+        [name, defaults, capabilities](const KeyValues& kv) -> std::unique_ptr<Planner> {
           Options options = defaults;
           OptionSet set;
           options.Declare(set);
           set.Apply(kv, name);
           if (const std::string error = OptionsError(options); !error.empty())
             throw InputError(name + ": " + error);
-          return std::make_unique<PlannerT>(name, options);
+          return std::make_unique<PlannerT>(name, options, capabilities);
         },
         [defaults]() {
           Options options = defaults;
           OptionSet set;
           options.Declare(set);
           return set.Describe();
-        }});
+        },
+        capabilities});
+  }
+  /// The same with the class's default options.
+  template <class PlannerT>
+  void Add(const std::string& name, const std::string& description, Capabilities capabilities) {
+    Add<PlannerT>(name, description, typename PlannerT::Options{}, capabilities);
   }
 
   /// Throws InputError for an unknown name ("unknown planner 'x' (known: ...)") or a bad option

@@ -38,7 +38,7 @@ target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
-  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc
+  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
 

@@ -26,6 +26,11 @@ linkage::LinkageProblem LinkageLandscapeProblem(const Scenario& scenario, const 
 
 int LandscapeDimension(const Scenario& scenario, const std::string& param, const KeyValues& linkage) {
   const int n = static_cast<int>(scenario.targets.size());
+  // Both parameterizations are of open strings; the linkage's sensor point is placed by the
+  // footprint's polygon (§2.3).
+  if (scenario.closed()) throw InputError("landscape: closed tours are not supported");
+  if (param == "linkage" && (scenario.has_regions() || scenario.sensor.is_disk()))
+    throw InputError("landscape --param linkage: disk sensors and disk regions are not supported");
   if (param == "linkage") return LinkageLandscapeProblem(scenario, linkage).dim();
   if (!linkage.empty()) throw InputError("--opt applies to --param linkage only");
   if (param == "dubins") return n - 1;

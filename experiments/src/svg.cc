@@ -47,9 +47,16 @@ std::string Escape(const std::string& s) {
 
 std::string RenderSvg(const Scenario& scenario, const std::vector<PlanResult>& plans) {
   const double rt = scenario.vehicle.turn_radius;
+  // A free start is the one the first plan chose.
+  const Pose start = scenario.free_start && !plans.empty() ? plans.front().path.start() : scenario.start;
   Box box;
-  box.Add(scenario.start.x, scenario.start.y);
-  for (const auto& t : scenario.targets) box.Add(t.x(), t.y());
+  box.Add(start.x, start.y);
+  for (size_t i = 0; i < scenario.targets.size(); ++i) {
+    const auto& t = scenario.targets[i];
+    const double r = scenario.region(i);
+    box.Add(t.x() - r, t.y() - r);
+    box.Add(t.x() + r, t.y() + r);
+  }
   std::vector<std::vector<Pose>> samples;
   for (const auto& plan : plans) {
     samples.push_back(plan.path.Sample(rt / 60.0));
@@ -93,11 +100,25 @@ std::string RenderSvg(const Scenario& scenario, const std::vector<PlanResult>& p
   o << "</g>\n<text x=\"16\" y=\"" << pad_t + height_px / 2 << "\" transform=\"rotate(-90 16 "
     << pad_t + height_px / 2 << ")\" text-anchor=\"middle\">y (ft)</text>\n";
 
-  // Footprints at first sensing, then paths, sensing points, targets and start on top.
+  // Disk regions, footprints at first sensing, then paths, sensing points, targets and start on
+  // top.
+  for (size_t i = 0; i < scenario.targets.size(); ++i) {
+    if (const double r = scenario.region(i); r > 0.0)
+      o << "<circle cx=\"" << X(scenario.targets[i].x()) << "\" cy=\"" << Y(scenario.targets[i].y())
+        << "\" r=\"" << r * scale << "\" fill=\"#888\" fill-opacity=\"0.08\" stroke=\"#888\"/>\n";
+  }
   for (size_t k = 0; k < plans.size(); ++k) {
     const char* color = kColors[k % std::size(kColors)];
     for (const Visit& v : plans[k].visits) {
+      if (scenario.region(v.target) > 0.0) continue;  // its region is drawn
       const Pose p = plans[k].path.PoseAt(v.s);
+      if (scenario.sensor.is_disk()) {
+        o << "<circle cx=\"" << X(p.x) << "\" cy=\"" << Y(p.y) << "\" r=\""
+          << scenario.sensor.radius() * scale << "\" fill=\"" << color
+          << "\" fill-opacity=\"0.08\" stroke=\"" << color
+          << "\" stroke-opacity=\"0.6\" stroke-dasharray=\"4 3\"/>\n";
+        continue;
+      }
       o << "<polygon fill=\"" << color << "\" fill-opacity=\"0.08\" stroke=\"" << color
         << "\" stroke-opacity=\"0.6\" stroke-dasharray=\"4 3\" points=\"";
       for (const auto& c : scenario.sensor.vertices()) {
@@ -135,8 +156,8 @@ std::string RenderSvg(const Scenario& scenario, const std::vector<PlanResult>& p
     o << "<text x=\"" << cx + 8 << "\" y=\"" << cy - 8 << "\">T" << i << "</text>\n";
   }
   {
-    const double sx = X(scenario.start.x), sy = Y(scenario.start.y);
-    const double len = 0.35 * rt * scale, h = scenario.start.heading;
+    const double sx = X(start.x), sy = Y(start.y);
+    const double len = 0.35 * rt * scale, h = start.heading;
     const double ex = sx + len * std::cos(h), ey = sy - len * std::sin(h);
     const double a1 = h + 2.6, a2 = h - 2.6, hl = 10;
     o << "<g stroke=\"black\" stroke-width=\"2.5\" fill=\"black\"><line x1=\"" << sx << "\" y1=\""

@@ -28,6 +28,19 @@ Command AddExperimentCommand(CLI::App& parent);
 Command AddMergeCommand(CLI::App& parent);
 Command AddReportCommand(CLI::App& parent);
 
+/// --scenario / --format / --turn-radius, shared by the verbs that read one scenario. A DTSPN
+/// instance is read only when asked for (--format dtspn), with its turn radius.
+struct ScenarioFlags {
+  std::string path;
+  std::string format = "auto";
+  double turn_radius = 0.0;
+  CLI::Option* turn_radius_flag = nullptr;
+
+  void AddTo(CLI::App& app);
+  /// Reads exactly one scenario; throws InputError on a bad file or flag.
+  Scenario Read() const;
+};
+
 /// --step-rad / --step / --seed / --time-limit / --node-limit, shared by the verbs that plan.
 struct PlanFlags {
   double step_rad = 0.0;

@@ -30,14 +30,15 @@ std::vector<double> ParseNumbers(const std::string& text, const char* flag) {
 
 Command AddLandscapeCommand(CLI::App& parent) {
   struct Args {
-    std::string scenario, param = "linkage", order, dims = "0", base, out, trace_planner, trace_out;
+    ScenarioFlags scenario;
+    std::string param = "linkage", order, dims = "0", base, out, trace_planner, trace_out;
     int points = 360;
     std::vector<std::string> opts;
   };
   auto a = std::make_shared<Args>();
   CLI::App* app = parent.add_subcommand(
       "landscape", "Path length over a 1-D or 2-D grid of the constrained-end variables (Figs. 2.6, 2.9)");
-  app->add_option("--scenario", a->scenario, "Scenario file")->required();
+  a->scenario.AddTo(*app);
   app->add_option("--param", a->param, "dubins (headings), dubins-reduced or linkage (phi1)")
       ->capture_default_str();
   app->add_option("--order", a->order, "Target order, e.g. 2,0,1 (default 0,1,...)");
@@ -52,7 +53,7 @@ Command AddLandscapeCommand(CLI::App& parent) {
                   "Also run this planner on the same order and write the points it evaluated");
   app->add_option("--trace-out", a->trace_out, "CSV of the traced points (with --trace-planner)");
   return {app, [a]() -> int {
-            const Scenario scenario = ReadScenario(a->scenario);
+            const Scenario scenario = a->scenario.Read();
             experiments::LandscapeRequest r;
             r.param = a->param;
             r.points = a->points;

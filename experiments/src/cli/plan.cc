@@ -36,15 +36,15 @@ void PrintSummary(const PlanResult& r, std::ostream& out) {
 
 Command AddPlanCommand(CLI::App& parent) {
   struct Args {
-    std::string scenario, planner, svg;
+    ScenarioFlags scenario;
+    std::string planner, svg;
     std::vector<std::string> opts;
     bool json = false, trace = false;
     PlanFlags flags;
   };
   auto a = std::make_shared<Args>();
   CLI::App* app = parent.add_subcommand("plan", "Plan a path for one scenario with one planner");
-  app->add_option("--scenario", a->scenario, "Scenario file (JSON, JSON Lines of one, targets.txt)")
-      ->required();
+  a->scenario.AddTo(*app);
   app->add_option("--planner", a->planner, "Planner name (see `sensepath planners`)")->required();
   app->add_option("--opt", a->opts, "Planner option key=value (repeatable)");
   a->flags.AddTo(*app);
@@ -52,7 +52,7 @@ Command AddPlanCommand(CLI::App& parent) {
   app->add_flag("--trace", a->trace, "Keep the points an optimizer evaluated (in --json)");
   app->add_option("--svg", a->svg, "Also draw the plan to this SVG file");
   return {app, [a]() -> int {
-            const Scenario scenario = ReadScenario(a->scenario);
+            const Scenario scenario = a->scenario.Read();
             PlanOptions options = a->flags.Resolve(scenario.vehicle.turn_radius);
             options.record_trace = a->trace;
             const auto registry = experiments::BuiltinRegistry();

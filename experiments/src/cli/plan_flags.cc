@@ -5,6 +5,40 @@
 
 namespace sensepath::cli {
 
+void ScenarioFlags::AddTo(CLI::App& app) {
+  app.add_option("--scenario", path,
+                 "Scenario file: JSON (one object or JSON Lines of one), targets.txt, or a DTSPN "
+                 "instance with --format dtspn")
+      ->required();
+  app.add_option("--format", format,
+                 "auto (JSON or targets.txt, by the first character), json, targets, or dtspn "
+                 "(\"x y r\" lines: a closed tour with free start; needs --turn-radius)")
+      ->capture_default_str();
+  turn_radius_flag = app.add_option("--turn-radius", turn_radius,
+                                    "Turn radius of a DTSPN instance (--format dtspn only)");
+}
+
+Scenario ScenarioFlags::Read() const {
+  const ScenarioFormat f = ScenarioFormatFromString(format, "--format");
+  const bool given = turn_radius_flag->count() > 0;
+  if (given && f != ScenarioFormat::kDtspn)
+    throw InputError("--turn-radius applies to --format dtspn only (a JSON scenario gives "
+                     "vehicle.turn_radius)");
+  if (f == ScenarioFormat::kDtspn && !given)
+    throw InputError("--format dtspn needs --turn-radius (a DTSPN instance gives none)");
+  if (given && (!std::isfinite(turn_radius) || turn_radius <= 0.0))
+    throw InputError("--turn-radius must be a positive number");
+  try {
+    return ReadScenario(path, f, turn_radius);
+  } catch (const InputError& e) {
+    // A DTSPN instance is never detected (its lines could be anything); say how to ask for it.
+    const std::string what = e.what();
+    if (f == ScenarioFormat::kAuto && what.find("is not a list of numbers") != std::string::npos)
+      throw InputError(what + " (read as targets.txt; a DTSPN instance needs --format dtspn)");
+    throw;
+  }
+}
+
 void PlanFlags::AddTo(CLI::App& app) {
   step_rad_flag = app.add_option("--step-rad", step_rad,
                              "Discrete step as heading change dpsi = dS/Rt, rad (default 0.2353)");

@@ -20,13 +20,15 @@ Command AddPlannersCommand(CLI::App& parent) {
                 for (const auto& o : e.describe())
                   opts.push_back({{"key", o.key}, {"type", o.type}, {"default", o.default_value},
                                   {"help", o.help}, {"range", o.range}});
-                out.push_back({{"name", e.name}, {"description", e.description}, {"options", opts}});
+                out.push_back({{"name", e.name}, {"description", e.description},
+                               {"capabilities", e.capabilities.ToJson()}, {"options", opts}});
               }
               std::cout << out.dump(2) << "\n";
               return 0;
             }
             for (const auto& e : registry.entries()) {
-              std::cout << e.name << "\n    " << e.description << "\n";
+              std::cout << e.name << "\n    " << e.description << "\n    serves: "
+                        << e.capabilities.ToString() << "\n";
               for (const auto& o : e.describe())
                 std::cout << "    " << std::left << std::setw(28) << (o.key + "=" + o.default_value)
                           << " " << o.help << "\n";

@@ -11,8 +11,9 @@ namespace sensepath::discrete {
 void RegisterDiscretePlanners(PlannerRegistry& registry) {
   // The greedy walks and the branching sense through Footprint::Contains and core's
   // FirstSensing, which hold for a disk sensor too. The tree's sensing reads the one scenario
-  // sensor for every target, so none of them serves targets with disk regions; LRTA* and
-  // optimal may use the step table, which is built for polygons only.
+  // sensor for every target, so none of them serves targets with disk regions. LRTA* and
+  // optimal may use the step table, whose cache key is the polygon's vertices: disks of any
+  // radius would share one table.
   const Capabilities any_sensor{.disk_sensor = true};
   registry.Add<PotentialSinglePlanner>(
       "potential-single", "single-source potential field: greedy to the nearest target (§3.3.1)",

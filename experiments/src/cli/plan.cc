@@ -62,9 +62,12 @@ Command AddPlanCommand(CLI::App& parent) {
             if (a->json) std::cout << ToJson(r).dump(2) << "\n";
             else PrintSummary(r, std::cout);
             if (!a->svg.empty()) experiments::WriteTextFile(a->svg, experiments::RenderSvg(scenario, {r}));
-            if (!r.senses_all) {
+            if (!r.senses_all || !r.closes) {
               std::cerr << "sensepath: plan: " << ToString(r.status) << ": "
-                        << (r.message.empty() ? "not every target is sensed" : r.message) << "\n";
+                        << (!r.message.empty() ? r.message
+                            : !r.senses_all    ? "not every target is sensed"
+                                               : "the closed tour does not return to its start pose")
+                        << "\n";
               return 1;
             }
             return 0;

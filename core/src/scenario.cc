@@ -98,7 +98,7 @@ void Scenario::Validate() const {
   for (size_t i = 0; i < regions.size(); ++i)
     if (!std::isfinite(regions[i]) || regions[i] < 0.0)
       throw InputError(where + ": targets[" + std::to_string(i) +
-                       "] region radius must be a positive number");
+                       "] region radius must be positive, or 0 for a target the sensor senses");
 }
 
 double LengthScale(const Scenario& s) {

@@ -26,7 +26,8 @@ sensepath_add_test(experiments_test
 find_package(ompl REQUIRED)
 list(GET OMPL_LIBRARIES 0 SENSEPATH_OMPL_LIBRARY)
 sensepath_add_test(dubins_test
-  SOURCES dubins/dubins_path_test.cc dubins/attack_heading_test.cc dubins/planners_test.cc
+  SOURCES dubins/dubins_path_test.cc dubins/dubins_boundary_test.cc dubins/attack_heading_test.cc
+          dubins/planners_test.cc
   LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
 target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
 

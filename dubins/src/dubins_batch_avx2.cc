@@ -1,8 +1,8 @@
-// DubinsShortestLengths' kernel for AVX2 (see batch_avx2.h): four pose pairs per vector, every
-// word of lanes.h computed for all four without bounds or branches (in four lanes the chance
-// that all of them skip a word is small), the shortest per lane.
+// DubinsShortestLengths' kernel for AVX2 (see batch_avx2.h): four pose pairs per vector, the
+// words of lanes.h for all four lanes at once, the shortest per lane.
 #include "batch_avx2.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "lanes.h"
@@ -10,40 +10,20 @@
 namespace sensepath::dubins::avx2 {
 namespace {
 
-// sin and cos of four headings: the reduction and polynomials of lanes.h; the quadrant q is
-// read from the low bits of the rounding sum, and picks and signs the two per lane. Lanes past
-// 1e5 rad (where the two-part reduction loses bits) take libm.
-SENSEPATH_LANES void SinCos(V4 x, V4& s, V4& c) {
-  if (Any<V4>(!(Abs(x) < 1e5))) {
-    s = Lanewise<V4>([&x](int i) { return std::sin(x[i]); });
-    c = Lanewise<V4>([&x](int i) { return std::cos(x[i]); });
-    return;
-  }
-  const V4 shifted = x * kTwoOverPi + kRoundShift;
-  const V4 kd = shifted - kRoundShift;
-  const Mask<V4> q = __builtin_bit_cast(Mask<V4>, shifted);  // the rounded quadrant, low bits
-  const V4 r = (x - kd * kPio2Hi) - kd * kPio2Lo;
-  V4 sr, cr;
-  SinCosPolynomials(r, sr, cr);
-  const Mask<V4> odd = (q & 1) != 0;
-  const V4 s0 = odd ? cr : sr, c0 = odd ? sr : cr;
-  s = (q & 2) != 0 ? -s0 : s0;
-  c = ((q + 1) & 2) != 0 ? -c0 : c0;
-}
-
-// The shortest normalised length of four pairs.
-SENSEPATH_LANES V4 Shortest(const FrameV<V4>& f) {
+// The shortest normalised length of four pairs, m the counter-clockwise heading changes. The
+// mixed and CCC words are skipped when no lane can beat the best so far (their cheap lower
+// bounds, as in the one-pair kernel).
+SENSEPATH_LANES V4 Shortest(const FrameV<V4>& f, V4 m_ccw) {
   const V4 plus = Splat<V4>(1.0), minus = Splat<V4>(-1.0);
-  const V4 m_left = Mod2Pi(f.h1 - f.h0);
-  const V4 m_right = m_left > 0.0 ? kTwoPi - m_left : 0.0;
-  V4 lx, ly, l, l2, rx, ry, r, r2;  // the left and the right end circles' vectors
-  const V4 lsl = SameSideLength(f, plus, m_left, lx, ly, l, l2);
-  const V4 rsr = SameSideLength(f, minus, m_right, rx, ry, r, r2);
-  const V4 lsr = MixedLength(f, plus, 0.0, kInf), rsl = MixedLength(f, minus, 0.0, kInf);
-  const V4 rlr = CccLength(f, plus, rx, ry, r, r2, kInf);
-  const V4 lrl = CccLength(f, minus, lx, ly, l, l2, kInf);
-  auto min = [](V4 a, V4 b) { return a < b ? a : b; };
-  return min(min(min(lsl, rsr), min(lsr, rsl)), min(rlr, lrl));
+  const V4 m_cw = m_ccw > 0.0 ? kTwoPi - m_ccw : 0.0;
+  const SameSideGeometry<V4> left = SameSide(f, plus, m_ccw), right = SameSide(f, minus, m_cw);
+  V4 best = Min(SameSideLength(left, m_ccw), SameSideLength(right, m_cw));
+  V4 min_turn = Min(m_ccw, m_cw) - 2.0 * WindowMax(f);
+  min_turn = min_turn > 0.0 ? min_turn : 0.0;
+  best = Min(best, MixedLength(f, plus, min_turn, best));
+  best = Min(best, MixedLength(f, minus, min_turn, best));
+  best = Min(best, CccLength(f, plus, right.vx, right.vy, right.l, right.l2, m_cw, best));
+  return Min(best, CccLength(f, minus, left.vx, left.vy, left.l, left.l2, m_ccw, best));
 }
 
 template <class T>
@@ -62,11 +42,15 @@ void ShortestLengths(const void* from, const void* to, size_t n, double rho, dou
     FrameV<V4> f;
     f.X = V4{b[0].x - a[0].x, b[1].x - a[1].x, b[2].x - a[2].x, b[3].x - a[3].x} * inv;
     f.Y = V4{b[0].y - a[0].y, b[1].y - a[1].y, b[2].y - a[2].y, b[3].y - a[3].y} * inv;
-    f.h0 = V4{a[0].heading, a[1].heading, a[2].heading, a[3].heading};
-    f.h1 = V4{b[0].heading, b[1].heading, b[2].heading, b[3].heading};
-    SinCos(f.h0, f.s0, f.c0);
-    SinCos(f.h1, f.s1, f.c1);
-    const V4 len = Shortest(f) * rho;
+    const V4 h0 = V4{a[0].heading, a[1].heading, a[2].heading, a[3].heading};
+    const V4 h1 = V4{b[0].heading, b[1].heading, b[2].heading, b[3].heading};
+    SinCos(h0, f.s0, f.c0);
+    SinCos(h1, f.s1, f.c1);
+    const V4 scale = ((Abs(V4{a[0].x, a[1].x, a[2].x, a[3].x}) + Abs(V4{a[0].y, a[1].y, a[2].y, a[3].y})) +
+                      (Abs(V4{b[0].x, b[1].x, b[2].x, b[3].x}) + Abs(V4{b[0].y, b[1].y, b[2].y, b[3].y}))) *
+                     inv;
+    SetTangent(f, scale);
+    const V4 len = Shortest(f, Mod2Pi(h1 - h0)) * rho;
     for (int k = 0; k < 4; ++k) out[i + k] = len[k];
   }
 }
@@ -84,11 +68,14 @@ void ShortestLengthsFrom(const void* from_endpoint, const void* to, size_t n, do
     f.Y = (V4{b[0].y, b[1].y, b[2].y, b[3].y} - from.y) * inv;
     f.c0 = Splat<V4>(from.c);
     f.s0 = Splat<V4>(from.s);
-    f.h0 = Splat<V4>(from.heading);
     f.c1 = V4{b[0].c, b[1].c, b[2].c, b[3].c};
     f.s1 = V4{b[0].s, b[1].s, b[2].s, b[3].s};
-    f.h1 = V4{b[0].heading, b[1].heading, b[2].heading, b[3].heading};
-    const V4 len = Shortest(f) * rho;
+    const V4 h1 = V4{b[0].heading, b[1].heading, b[2].heading, b[3].heading};
+    const V4 scale = ((std::abs(from.x) + std::abs(from.y)) +
+                      (Abs(V4{b[0].x, b[1].x, b[2].x, b[3].x}) + Abs(V4{b[0].y, b[1].y, b[2].y, b[3].y}))) *
+                     inv;
+    SetTangent(f, scale);
+    const V4 len = Shortest(f, Mod2Pi(h1 - from.heading)) * rho;
     for (int k = 0; k < 4; ++k) out[i + k] = len[k];
   }
 }

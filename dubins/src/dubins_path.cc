@@ -1,9 +1,7 @@
 #include "sensepath/dubins/dubins_path.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <limits>
-
 #include <cstddef>
 #include <stdexcept>
 #include <type_traits>
@@ -17,44 +15,30 @@ namespace sensepath::dubins {
 
 namespace {
 
-inline double Cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-
-// The geometry shared by every word, in units of rho, in the world frame (the thesis's
-// rotation into the start frame, §1.2.2, is not needed: every formula below is invariant).
+// One pose pair in units of rho (the world frame: every formula is invariant under rotation),
+// with the counter-clockwise heading change m in [0, 2*pi).
 struct Frame {
-  double X, Y;     // goal minus start, over rho
-  double c0, s0, c1, s1;
-  double h0, h1;   // headings in [0, 2*pi)
+  FrameV<V2> v;  // both lanes alike
+  double m;
 };
 
 inline Frame MakeFrame(const DubinsEndpoint& a, const DubinsEndpoint& b, double rho) {
   const double inv = 1.0 / rho;
-  return {(b.x - a.x) * inv, (b.y - a.y) * inv, a.c, a.s, b.c, b.s, a.heading, b.heading};
+  const double X = (b.x - a.x) * inv, Y = (b.y - a.y) * inv;
+  Frame f;
+  f.v.X = Splat<V2>(X);
+  f.v.Y = Splat<V2>(Y);
+  f.v.c0 = Splat<V2>(a.c);
+  f.v.s0 = Splat<V2>(a.s);
+  f.v.c1 = Splat<V2>(b.c);
+  f.v.s1 = Splat<V2>(b.s);
+  SetTangent(f.v, Splat<V2>(((std::abs(a.x) + std::abs(a.y)) + (std::abs(b.x) + std::abs(b.y))) * inv));
+  f.m = Mod2Pi(b.heading - a.heading);
+  return f;
 }
 
-// Vector between the turn centres: start left circle to goal left circle (LSL, LRL) etc.
-// Left centre of a pose is pos + (-s, c), right centre pos + (s, -c).
-inline void CentresLL(const Frame& f, double& vx, double& vy) {
-  vx = f.X - f.s1 + f.s0;
-  vy = f.Y + f.c1 - f.c0;
-}
-inline void CentresRR(const Frame& f, double& vx, double& vy) {
-  vx = f.X + f.s1 - f.s0;
-  vy = f.Y - f.c1 + f.c0;
-}
-inline void CentresLR(const Frame& f, double& vx, double& vy) {
-  vx = f.X + f.s1 + f.s0;
-  vy = f.Y - f.c1 - f.c0;
-}
-inline void CentresRL(const Frame& f, double& vx, double& vy) {
-  vx = f.X - f.s1 - f.s0;
-  vy = f.Y + f.c1 + f.c0;
-}
-
-// Angle of b measured from a, in [0, 2*pi), snapped (see Mod2Pi).
-inline double AngleFrom(double ax, double ay, double bx, double by) {
-  return Mod2Pi(std::atan2(Cross(ax, ay, bx, by), ax * bx + ay * by));
-}
+// The heading changes of the two turn senses: counter-clockwise m, clockwise 2*pi - m.
+inline double Clockwise(double m) { return m > 0.0 ? kTwoPi - m : 0.0; }
 
 DubinsPath Infeasible(Word w, double rho) {
   DubinsPath p;
@@ -65,69 +49,95 @@ DubinsPath Infeasible(Word w, double rho) {
   return p;
 }
 
-// Exact segments of one word. The straight of a CSC word, the middle arc of a CCC word.
+// The angle of (y, x) in (-pi, pi] (libm: the segments are not the hot path).
+inline double Angle(double y, double x) { return std::atan2(y, x); }
+
+// Exact segments of one word, taking every boundary decision of the length kernel from the
+// same geometry (lanes.h), so that the two agree: lane 0 of a V2 holds the word.
 DubinsPath Segments(Word word, const Frame& f, double rho) {
   DubinsPath out;
   out.word = word;
   out.rho = rho;
   out.feasible = true;
-  double vx, vy;
+  const int w = static_cast<int>(word);
+  const V2 sg = Splat<V2>(w % 2 == 0 ? 1.0 : -1.0);  // LSL, LSR, RLR first of their pairs
+  const double m_ccw = f.m, m_cw = Clockwise(f.m);
   switch (word) {
-    case Word::kLSL: {
-      // Outer tangent of two left circles: the straight is parallel to the centre line.
-      CentresLL(f, vx, vy);
-      const double p = std::hypot(vx, vy);
-      const double psi = p > kArcSlack ? std::atan2(vy, vx) : f.h0;  // no straight: no direction
-      out.t = {Mod2Pi(psi - f.h0), p, Mod2Pi(f.h1 - psi)};
-      return out;
-    }
+    case Word::kLSL:
     case Word::kRSR: {
-      CentresRR(f, vx, vy);
-      const double p = std::hypot(vx, vy);
-      const double psi = p > kArcSlack ? std::atan2(vy, vx) : f.h0;  // no straight: no direction
-      out.t = {Mod2Pi(f.h0 - psi), p, Mod2Pi(psi - f.h1)};
+      // t from the start heading to the straight, in the word's turn sense; inside the arc of
+      // the heading change m it is folded into [0, m] (the straight of a zero-length V has
+      // any direction), and q = m - t; outside, t + q = m + 2*pi.
+      const double m = word == Word::kLSL ? m_ccw : m_cw;
+      const SameSideGeometry<V2> g = SameSide(f.v, sg, Splat<V2>(m));
+      const double vx = g.vx[0], vy = g.vy[0], c0 = f.v.c0[0], s0 = f.v.s0[0];
+      double t = Angle(sg[0] * (c0 * vy - s0 * vx), c0 * vx + s0 * vy);
+      if (t < 0.0) t += kTwoPi;
+      double q;
+      if (g.inside[0]) {
+        if (t > m) t = t - m < kTwoPi - t ? m : 0.0;
+        q = m - t;
+      } else {
+        t = std::max(t, m);
+        q = m + kTwoPi - t;
+      }
+      out.t = {t, g.l[0], q};
       return out;
     }
-    case Word::kLSR: {
-      // Inner tangent: centre line V = e (p - 2i) for the straight's unit direction e.
-      CentresLR(f, vx, vy);
-      const double p2 = vx * vx + vy * vy - 4.0;
-      if (p2 < 0.0) return Infeasible(word, rho);
-      const double p = std::sqrt(p2);
-      const double ex = vx * p - 2.0 * vy, ey = 2.0 * vx + vy * p;
-      out.t = {AngleFrom(f.c0, f.s0, ex, ey), p, AngleFrom(f.c1, f.s1, ex, ey)};
-      return out;
-    }
+    case Word::kLSR:
     case Word::kRSL: {
-      CentresRL(f, vx, vy);  // V = e (p + 2i)
-      const double p2 = vx * vx + vy * vy - 4.0;
-      if (p2 < 0.0) return Infeasible(word, rho);
-      const double p = std::sqrt(p2);
-      const double ex = vx * p + 2.0 * vy, ey = -2.0 * vx + vy * p;
-      out.t = {AngleFrom(ex, ey, f.c0, f.s0), p, AngleFrom(ex, ey, f.c1, f.s1)};
+      const MixedCentres<V2> g = MixedCircles(f.v, sg);
+      if (!MixedFeasible(f.v, g)[0]) return Infeasible(word, rho);
+      const V2 p = Sqrt(g.d2);
+      const MixedTurns<V2> a = MixedArcs(f.v, sg, g, p);
+      const V2 low = a.window * a.norm;
+      V2 ax, ay, bx, by;
+      HalfAngle(a.tc, a.ts, a.norm, low, ax, ay);
+      HalfAngle(a.qc, a.qs, a.norm, low, bx, by);
+      double t = 2.0 * Angle(ay[0], ax[0]), q = 2.0 * Angle(by[0], bx[0]);
+      // An end arc a little below zero (within its window: the rounding of a tangency) goes
+      // into the other end arc, so that the length is the kernel's; the heading then moves by
+      // twice that arc, within the rounding the window stands for.
+      if (t < 0.0) {
+        q = std::max(0.0, q + t);
+        t = 0.0;
+      } else if (q < 0.0) {
+        t = std::max(0.0, t + q);
+        q = 0.0;
+      }
+      const double straight = p[0];
+      out.t = {t, straight, q};
       return out;
     }
-    case Word::kRLR: {
-      // The middle circle touches both end circles: a triangle of sides 2, 2, |V|. Its middle
-      // arc is the long one, 2*pi - angle at the middle centre (Dubins: in a shortest CCC path
-      // the middle arc exceeds pi).
-      CentresRR(f, vx, vy);
-      const double l2 = vx * vx + vy * vy;
-      if (l2 > 16.0) return Infeasible(word, rho);
-      const double p = kTwoPi - std::acos(std::max(-1.0, 1.0 - l2 / 8.0));
-      const double t = Mod2Pi(std::atan2(Cross(vx, vy, f.c0, f.s0), vx * f.c0 + vy * f.s0) +
-                              0.5 * p);
-      out.t = {t, p, Mod2Pi(f.h0 - f.h1 - t + p)};
-      return out;
-    }
+    case Word::kRLR:
     case Word::kLRL: {
-      CentresLL(f, vx, vy);
-      const double l2 = vx * vx + vy * vy;
-      if (l2 > 16.0) return Infeasible(word, rho);
-      const double p = kTwoPi - std::acos(std::max(-1.0, 1.0 - l2 / 8.0));
-      const double t = Mod2Pi(std::atan2(Cross(f.c0, f.s0, vx, vy), vx * f.c0 + vy * f.s0) +
-                              0.5 * p);
-      out.t = {t, p, Mod2Pi(f.h1 - f.h0 - t + p)};
+      // RLR joins the right circles (RSR's V), LRL the left ones; t is the angle of z taken on
+      // the side of the arc test: within [0, turn] (the nearer end) or past it.
+      const V2 m = Splat<V2>(word == Word::kRLR ? m_cw : m_ccw);
+      const SameSideGeometry<V2> g = SameSide(f.v, -sg, m);
+      if (!CccFeasible(f.v, g.l2)[0]) return Infeasible(word, rho);
+      const CccArcs<V2> c = Ccc(f.v, sg, g.vx, g.vy, g.l, g.l2, m);
+      const double turn = c.turn[0];
+      double t = Angle(c.zy[0], c.zx[0]), q;
+      if (c.within[0]) {
+        if (t < 0.0 && t + kTwoPi - turn < -t) t += kTwoPi;
+        q = turn - t;
+      } else {
+        if (t < 0.0) t += kTwoPi;
+        t = std::max(t, turn);
+        q = turn + kTwoPi - t;
+      }
+      // An end arc a little below zero goes into the other end arc (same turn sense): the
+      // length and the heading change are kept.
+      if (t < 0.0) {
+        q += t;
+        t = 0.0;
+      }
+      if (q < 0.0) {
+        t = std::max(0.0, t + q);
+        q = 0.0;
+      }
+      out.t = {t, c.p[0], q};
       return out;
     }
   }
@@ -138,16 +148,16 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
 // each pair in the two lanes of a V2, words bounded from below first so that their inverse
 // trigonometry is computed only if they can win.
 [[gnu::always_inline]] inline double Shortest(const Frame& f, Word* best_word) {
-  const FrameV<V2> fv{Splat<V2>(f.X),  Splat<V2>(f.Y),  Splat<V2>(f.c0), Splat<V2>(f.s0),
-                      Splat<V2>(f.c1), Splat<V2>(f.s1), Splat<V2>(f.h0), Splat<V2>(f.h1)};
   const V2 sg = {1.0, -1.0};
-  const double m_left = Mod2Pi(f.h1 - f.h0);
-  const double m_right = m_left > 0.0 ? kTwoPi - m_left : 0.0;  // Mod2Pi(h0 - h1)
-  V2 vx, vy, l, l2;  // LSL's and RSR's end-circle vectors
-  const V2 same = SameSideLength(fv, sg, V2{m_left, m_right}, vx, vy, l, l2);
-  double best = same[1] < same[0] ? same[1] : same[0];
-  Word word = same[1] < same[0] ? Word::kRSR : Word::kLSL;
-  const V2 mixed = MixedLength(fv, sg, std::min(m_left, m_right), best);
+  const double m_ccw = f.m, m_cw = Clockwise(f.m);
+  const V2 m = {m_ccw, m_cw};
+  const SameSideGeometry<V2> same = SameSide(f.v, sg, m);  // LSL's and RSR's end circles
+  const V2 csc = SameSideLength(same, m);
+  double best = csc[1] < csc[0] ? csc[1] : csc[0];
+  Word word = csc[1] < csc[0] ? Word::kRSR : Word::kLSL;
+  // t + q >= |t - q|, the heading change either way, less the end arcs' windows.
+  const double min_turn = std::max(0.0, std::min(m_ccw, m_cw) - 2.0 * WindowMax(f.v)[0]);
+  const V2 mixed = MixedLength(f.v, sg, Splat<V2>(min_turn), Splat<V2>(best));
   if (mixed[0] < best) {
     best = mixed[0];
     word = Word::kLSR;
@@ -158,7 +168,8 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
   }
   // CCC over the same-side centres: RLR joins the right circles (RSR's lane), LRL the left.
   auto swap = [](V2 a) { return V2{a[1], a[0]}; };
-  const V2 ccc = CccLength(fv, sg, swap(vx), swap(vy), swap(l), swap(l2), best);
+  const V2 ccc = CccLength(f.v, sg, swap(same.vx), swap(same.vy), swap(same.l), swap(same.l2),
+                           swap(m), Splat<V2>(best));
   if (ccc[0] < best) {
     best = ccc[0];
     word = Word::kRLR;
@@ -169,27 +180,6 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
   }
   *best_word = word;
   return best;
-}
-
-// sin and cos of one angle, within 1 ulp of libm for |x| < 1e5 and ~3x faster (every call of
-// the kernel on poses needs two): the reduction and polynomials of lanes.h; the quadrant picks
-// and signs the two by table lookup, not by branches.
-inline void SinCos(double x, double& s, double& c) {
-  if (!(std::abs(x) < 1e5)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  const double kd = (x * kTwoOverPi + kRoundShift) - kRoundShift;
-  const int64_t q = static_cast<int64_t>(kd);
-  const double r = (x - kd * kPio2Hi) - kd * kPio2Lo;
-  double sr, cr;
-  SinCosPolynomials(r, sr, cr);
-  const double v[2] = {sr, cr};
-  static constexpr double kSign[4] = {1.0, 1.0, -1.0, -1.0};
-  const int qs = static_cast<int>(q & 3), qc = static_cast<int>((q + 1) & 3);
-  s = v[qs & 1] * kSign[qs];
-  c = v[qc & 1] * kSign[qc];
 }
 
 }  // namespace
@@ -218,7 +208,10 @@ DubinsEndpoint::DubinsEndpoint(const Pose& pose) : DubinsEndpoint(pose.x, pose.y
 
 DubinsEndpoint::DubinsEndpoint(double px, double py, double heading_rad)
     : x(px), y(py), heading(heading_rad) {
-  SinCos(heading_rad, s, c);
+  V2 sv, cv;
+  SinCos(Splat<V2>(heading_rad), sv, cv);
+  s = sv[0];
+  c = cv[0];
 }
 
 double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho) {
@@ -227,7 +220,21 @@ double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to
 }
 
 double DubinsShortestLength(const Pose& from, const Pose& to, double rho) {
-  return DubinsShortestLength(DubinsEndpoint(from), DubinsEndpoint(to), rho);
+  // Both headings' sine and cosine in one vector.
+  V2 s, c;
+  SinCos(V2{from.heading, to.heading}, s, c);
+  DubinsEndpoint a, b;
+  a.x = from.x;
+  a.y = from.y;
+  a.c = c[0];
+  a.s = s[0];
+  a.heading = from.heading;
+  b.x = to.x;
+  b.y = to.y;
+  b.c = c[1];
+  b.s = s[1];
+  b.heading = to.heading;
+  return DubinsShortestLength(a, b, rho);
 }
 
 namespace {
@@ -298,16 +305,8 @@ std::array<DubinsPath, kWordCount> DubinsAllWords(const Pose& from, const Pose& 
 DubinsPath DubinsShortest(const Pose& from, const Pose& to, double rho) {
   const Frame f = MakeFrame(DubinsEndpoint(from), DubinsEndpoint(to), rho);
   Word word;
-  const double fast = Shortest(f, &word);
-  DubinsPath path = Segments(word, f, rho);
-  // The kernel and the exact segments share their formulas; they can differ only where the
-  // kernel took a boundary case as "no loop" (kArcSlack) and the segments did not. Then the
-  // arc that is nearly a full turn is the rounding of zero.
-  if (path.normalized_length() > fast + 1.0) {
-    double& loop = path.t[0] > path.t[2] ? path.t[0] : path.t[2];
-    loop = 0.0;
-  }
-  return path;
+  Shortest(f, &word);
+  return Segments(word, f, rho);
 }
 
 }  // namespace sensepath::dubins

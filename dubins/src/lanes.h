@@ -1,14 +1,16 @@
 #pragma once
-// The fast shortest-length kernel of dubins_path.h, private to dubins/src. Written once over
-// SIMD vectors of doubles (GCC's vector extension), so that it serves two layouts:
+// The Dubins kernel of dubins_path.h, private to dubins/src. Written once over SIMD vectors of
+// doubles (GCC's vector extension), so that it serves two layouts:
 //   * one pose pair at a time (dubins_path.cc), with the six words in mirror pairs (LSL/RSR,
 //     LSR/RSL, RLR/LRL) whose formulas differ only in signs, one word per lane of a two-double
 //     vector: a pair of words costs about one word's latency and no branch picks between
 //     unpredictable outcomes; cheap lower bounds skip the inverse trigonometry of words that
 //     cannot win;
 //   * many pairs at a time (dubins_batch_avx2.cc, DubinsShortestLengths), four pairs per
-//     AVX2 vector, every word computed branch-free, one word per call.
-// `sg` is the word's sign: +1 for the first word of a mirror pair, -1 for the second.
+//     AVX2 vector, one word per call.
+// `sg` is the word's sign: +1 for the first word of a mirror pair, -1 for the second. The
+// lengths (the fast kernel) and the segments (Segments() in dubins_path.cc) are built from the
+// same geometry functions below, so that they take the same decision at every boundary.
 //
 // Everything here has internal linkage (the anonymous namespace): this header is compiled
 // both for the baseline ISA and, in dubins_batch_avx2.cc, with AVX2 enabled. Shared inline
@@ -31,25 +33,44 @@ namespace {  // NOLINT: internal linkage on purpose, see above
 #define SENSEPATH_LANES [[gnu::always_inline]] inline
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A shortest path never turns a full circle: an angle this close to 2*pi is a rounding of 0.
-constexpr double kLoopSnap = 1e-9;
-// Tolerance of the "is the straight between the two headings" test, in units of rho.
-constexpr double kArcSlack = 1e-10;
 
+// ---- the tolerances of the boundary decisions ----
+//
+// Every word is a turn, a straight or turn and a turn; at the edge of its existence a piece is
+// zero, two circles are tangent, a direction lies on the end of an arc. The inputs carry
+// rounding (positions over rho, heading differences, sines and cosines), so each such decision
+// is taken with a tolerance at the level of that rounding and resolved to the shorter side: an
+// arc that comes out just below zero is kept as the small negative it is (so the length stays
+// exact to first order), never taken as a full turn; circles that overlap by rounding are
+// tangent. The Dubins length is lower semicontinuous in the poses (a limit of paths is a path),
+// so the boundary's value is the shorter one. The tolerances hold for coordinates within about
+// 1000 rho of the origin.
+//
+// An angle (a heading change, a turn) is known to kAngleRound rad.
+constexpr double kAngleRound = 1e-9;
+// A point, the end of the straight of LSL or RSR, is known to kArcSlack rho.
+constexpr double kArcSlack = 1e-10;
+// A squared distance between turn centres (rho^2) is known to FrameV::tangent, the rounding
+// of the centres (positions over rho, sines and cosines) carried into it: circles closer to
+// tangency than that are tangent. Near tangency the lengths that follow from the square root
+// of the difference from 4 or 16 (the straight of LSR/RSL, the middle arc of RLR/LRL) are
+// known only to its square root, and so are the end arcs that depend on them: their window is
+// tangent / (d + sqrt(tangent)) rad, d the square-root quantity, on top of kAngleRound.
+//
 // ---- scalars ----
 
-// [0, 2*pi) with values within kLoopSnap of 2*pi (or rounding below 0) taken as 0.
+// Truncation is one instruction on every x86-64; std::floor is a call without SSE4.1.
 SENSEPATH_LANES double Floor(double x) {
-  // Truncation is one instruction on every x86-64; std::floor is a call without SSE4.1.
   if (!(std::abs(x) < 1e15)) return std::floor(x);
   const double k = static_cast<double>(static_cast<int64_t>(x));
   return k - static_cast<double>(k > x);  // branch-free: the sign of x is unpredictable
 }
 
+// [0, 2*pi), with values within kAngleRound of 2*pi (or rounding below 0) taken as 0.
 SENSEPATH_LANES double Mod2Pi(double a) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi;
   double r = a - kTwoPi * Floor(a * kInvTwoPi);
-  if (r >= kTwoPi - kLoopSnap || r < 0.0) r = 0.0;
+  if (r >= kTwoPi - kAngleRound || r < 0.0) r = 0.0;
   return r;
 }
 
@@ -87,12 +108,20 @@ SENSEPATH_LANES bool Any(Mask<V> m) {
   if constexpr (kLanes<V> == 2) {
     return (m[0] | m[1]) != 0;
   } else {
+#if defined(__AVX__)
+    return _mm256_movemask_pd(__builtin_bit_cast(__m256d, m)) != 0;
+#else
     return ((m[0] | m[1]) | (m[2] | m[3])) != 0;
+#endif
   }
 }
 template <class V>
 SENSEPATH_LANES V Abs(V x) {
   return x < 0.0 ? -x : x;
+}
+template <class V>
+SENSEPATH_LANES V Min(V a, V b) {
+  return a < b ? a : b;
 }
 // Square root per lane, of max(x, 0) (callers clamp rounding below zero), by the vector
 // instruction where the ISA has it.
@@ -113,7 +142,6 @@ SENSEPATH_LANES V4 Sqrt(V4 x) {
 
 // Mod2Pi per lane. The floor is the round-to-nearest of adding 1.5 * 2^52, exact below 2^50;
 // larger lanes (headings of 1e15 rad) take the scalar path.
-SENSEPATH_LANES V2 Mod2Pi(V2 a) { return V2{Mod2Pi(a[0]), Mod2Pi(a[1])}; }
 template <class V>
 SENSEPATH_LANES V Mod2Pi(V a) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi, kShift = 6755399441055744.0;
@@ -122,19 +150,18 @@ SENSEPATH_LANES V Mod2Pi(V a) {
   const V nearest = (t + kShift) - kShift;
   const V floor = nearest > t ? nearest - 1.0 : nearest;
   const V r = a - kTwoPi * floor;
-  return (r >= kTwoPi - kLoopSnap) | (r < 0.0) ? 0.0 : r;
+  return (r >= kTwoPi - kAngleRound) | (r < 0.0) ? 0.0 : r;
 }
 
 // True (per lane) when direction v lies on the counter-clockwise arc from unit u to unit w whose
-// angle is m in [0, 2*pi). Then a turn-straight-turn of the same turn sense turns m in total;
-// otherwise it turns m + 2*pi. On the boundary (within kArcSlack) the answer is "inside", the
-// smaller.
+// angle is m (in [0, 2*pi), or a little below 0). On the boundary (within `slack` of either
+// half-plane, in the unit of |v|) the answer is "inside", the shorter.
 template <class V>
-SENSEPATH_LANES Mask<V> InCcwArc(V ux, V uy, V wx, V wy, V vx, V vy, V m) {
-  const Mask<V> after_u = ux * vy - uy * vx >= -kArcSlack;
-  const Mask<V> before_w = vx * wy - vy * wx >= -kArcSlack;
+SENSEPATH_LANES Mask<V> InCcwArc(V ux, V uy, V wx, V wy, V vx, V vy, V m, V slack) {
+  const Mask<V> after_u = ux * vy - uy * vx >= -slack;
+  const Mask<V> before_w = vx * wy - vy * wx >= -slack;
   // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
-  const Mask<V> ahead = vx * (ux + wx) + vy * (uy + wy) >= -kArcSlack;
+  const Mask<V> ahead = vx * (ux + wx) + vy * (uy + wy) >= -slack;
   const Mask<V> small = m <= kPi;
   return (small & after_u & before_w & ahead) | (~small & (after_u | before_w));
 }
@@ -168,136 +195,32 @@ SENSEPATH_LANES V Atan2(V y, V x) {
   return y < 0.0 ? -r : r;
 }
 
-// The half of the angle of z = (zc, zs), |z| = norm, as an unnormalised vector whose angle is
-// in [0, pi) (the angle of z taken in [0, 2*pi), snapped as Mod2Pi). Half-angle identities:
+// The half of the angle of z = (zc, zs), |z| = norm, as an unnormalised vector. The angle is
+// taken in [-window, 2*pi - window): a z just below the positive axis (zs >= -low, low =
+// window * norm) is a small negative angle, never nearly a full turn. Half-angle identities:
 // tan(a/2) = zs / (|z| + zc) = (|z| - zc) / zs; each is used where it is well conditioned.
 template <class V>
-SENSEPATH_LANES void HalfAngle(V zc, V zs, V norm, V& hx, V& hy) {
-  const Mask<V> right = zc >= 0.0, upper = zs >= -kLoopSnap * norm;
+SENSEPATH_LANES void HalfAngle(V zc, V zs, V norm, V low, V& hx, V& hy) {
+  const Mask<V> right = zc >= 0.0, upper = zs >= -low;
   hx = right ? (upper ? norm + zc : -(norm + zc)) : zs;
-  hy = right ? (upper ? (zs > 0.0 ? zs : 0.0) : -zs) : norm - zc;
+  hy = right ? (upper ? zs : -zs) : norm - zc;
 }
 
-// A lower bound on the angle of z = (zc, zs) in [0, 2*pi) (snapped as Mod2Pi), times |z| = norm,
+// A lower bound on the angle of z = (zc, zs) taken as HalfAngle takes it, times |z| = norm,
 // with no inverse trigonometry and no division: for x = zc / norm, acos(x) >= (pi/2)(1 - x) on
 // [0, 1] (concave, above its chord) and acos(x) >= pi/2 - x on [-1, 0] (convex, above its
-// tangent); an angle past pi is at least pi.
+// tangent); an angle past pi is at least pi; less the window (the angle may be a little below 0).
 template <class V>
-SENSEPATH_LANES V ScaledAngleLowerBound(V zc, V zs, V norm) {
+SENSEPATH_LANES V ScaledAngleLowerBound(V zc, V zs, V norm, V low) {
   const V chord = 0.5 * kPi * (norm - zc), tangent = 0.5 * kPi * norm - zc;
   const V upper = zc >= 0.0 ? chord : tangent;
-  return zs >= -kLoopSnap * norm ? upper : kPi * norm;
-}
-
-// ---- the words ----
-
-// The geometry shared by every word, in units of rho, in the world frame (the thesis's
-// rotation into the start frame, §1.2.2, is not needed: every formula is invariant).
-template <class V>
-struct FrameV {
-  V X, Y;  // goal minus start, over rho
-  V c0, s0, c1, s1;
-  V h0, h1;  // headings, any value (only differences are used)
-};
-
-// LSL (sg = +1) or RSR (sg = -1): the two turns sum to the heading change m (or m + 2*pi when
-// the straight is not between the headings), so only a square root is needed. Left centre of a
-// pose is pos + (-s, c), right centre pos + (s, -c); vx, vy (length l) join the end circles,
-// summed in the order of dubins_path.cc's Centres*, so that the rounding is Segments()' own.
-template <class V>
-SENSEPATH_LANES V SameSideLength(const FrameV<V>& f, V sg, V m, V& vx, V& vy, V& l, V& l2) {
-  vx = (f.X - sg * f.s1) + sg * f.s0;
-  vy = (f.Y + sg * f.c1) - sg * f.c0;
-  l2 = vx * vx + vy * vy;
-  l = Sqrt(l2);
-  // LSL turns from the start heading u to the goal's w; RSR from the goal's to the start's.
-  const Mask<V> left = sg > 0.0;
-  const V ux = left ? f.c0 : f.c1, uy = left ? f.s0 : f.s1;
-  const V wx = left ? f.c1 : f.c0, wy = left ? f.s1 : f.s0;
-  const Mask<V> inside = InCcwArc(ux, uy, wx, wy, vx, vy, m);
-  return l + m + (inside ? 0.0 : kTwoPi);
-}
-
-// LSR (sg = +1) or RSL (sg = -1), +infinity where the word cannot beat `best`. LSR:
-// V = e (p - 2i) with e the straight's direction, t from the start heading to e and q from the
-// goal heading to e; RSL: V = e (p + 2i), both turns measured from e. `min_turn` is a lower
-// bound on t + q from the heading change alone (t - q is the heading change). The turns are
-// bounded without inverse trigonometry first; t + q takes one atan2: the two half angles
-// multiplied as complex numbers, their sum in [0, 2*pi). With best = +infinity and
-// min_turn = 0 every feasible lane is computed.
-template <class V>
-SENSEPATH_LANES V MixedLength(const FrameV<V>& f, V sg, double min_turn, double best) {
-  const V vx = (f.X + sg * f.s1) + sg * f.s0, vy = (f.Y - sg * f.c1) - sg * f.c0;
-  const V l2 = vx * vx + vy * vy;
-  // Infeasible, or p + min_turn >= best already (tested on squares, before the square root).
-  const double slack = best - min_turn;
-  const Mask<V> candidate = (l2 >= 4.0) & (l2 - 4.0 < slack * slack);
-  if (!(slack > 0.0) || !Any<V>(candidate)) return Splat<V>(kInf);
-  const V p = Sqrt(l2 - 4.0);
-  const V ex = vx * p - 2.0 * sg * vy, ey = 2.0 * sg * vx + vy * p;
-  // |e| = |V| |p -+ 2i| = |V|^2
-  V tc = f.c0 * ex + f.s0 * ey, ts = sg * (f.c0 * ey - f.s0 * ex);
-  V qc = f.c1 * ex + f.s1 * ey, qs = sg * (f.c1 * ey - f.s1 * ex);
-  const V room = best - p;
-  const Mask<V> may = candidate & (room > min_turn) &
-                      (ScaledAngleLowerBound(tc, ts, l2) + ScaledAngleLowerBound(qc, qs, l2) <
-                       room * l2);
-  if (!Any<V>(may)) return Splat<V>(kInf);
-  // Lanes that cannot win get angle 0 inputs, so the atan2 sees no zero vector.
-  const V norm = may ? l2 : 1.0;
-  tc = may ? tc : 1.0;
-  ts = may ? ts : 0.0;
-  qc = may ? qc : 1.0;
-  qs = may ? qs : 0.0;
-  V ax, ay, bx, by;
-  HalfAngle(tc, ts, norm, ax, ay);
-  HalfAngle(qc, qs, norm, bx, by);
-  V half = Atan2(ax * by + ay * bx, ax * bx - ay * by);
-  half = half < 0.0 ? half + kTwoPi : half;
-  return may ? p + 2.0 * half : kInf;
-}
-
-// RLR (sg = +1, vx, vy of the right circles) or LRL (sg = -1, the left circles), +infinity where
-// the word cannot beat `best` or the end circles are over 4 rho apart. V (length l) joins the
-// end circles; the middle circle's angle mu has cos(mu) = x = 1 - l^2/8, sin(mu/2) = sh = l/4,
-// and the middle arc is p = 2*pi - mu (Dubins: in a shortest CCC path it exceeds pi). First a
-// bound with no inverse trigonometry: with y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3 on
-// [0, 1], p lies in [p_lo, p_hi], and the end arcs turn at least the heading change left over.
-// Then t + q is `turn` or turn + 2*pi, by whether the first arc t is at most `turn`, decided with
-// no atan2 of t: RLR's t is the angle of (u / V) e(p/2), LRL's of (V / u) e(p/2),
-// e(p/2) = (-cos(mu/2), sin(mu/2)); `turn` is the angle of (u / w) e(p) (RLR) or (w / u) e(p)
-// (LRL), e(p) = (x, -sin(mu)): an arc test.
-template <class V>
-SENSEPATH_LANES V CccLength(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, double best) {
-  const Mask<V> near = l2 <= 16.0;
-  if (!Any<V>(near)) return Splat<V>(kInf);
-  const V dh = sg * (f.h0 - f.h1);  // t + q is congruent to dh + p modulo 2*pi
-  const V y = 0.25 * l, y3 = y * y * y;
-  const V p_lo = kTwoPi - 2.0 * (y + (0.5 * kPi - 1.0) * y3);
-  const V p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
-  const V a = Mod2Pi(dh + p_lo);
-  const V bound = p_lo + (a + (p_hi - p_lo) < kTwoPi ? a : 0.0);
-  const Mask<V> may = near & (bound < best);
-  if (!Any<V>(may)) return Splat<V>(kInf);
-  const V sh = y, ch = Sqrt(1.0 - sh * sh);
-  const V x = 1.0 - l2 / 8.0 > -1.0 ? 1.0 - l2 / 8.0 : -1.0;
-  const V p = kTwoPi - 2.0 * Atan2(sh, ch);  // mu = 2 asin(l/4)
-  const V turn = Mod2Pi(dh + p);             // t + q, or t + q - 2*pi
-  const V sm = 2.0 * sh * ch;
-  // z0 = u / V (RLR) or V / u (LRL); a0 = u / w (RLR) or w / u (LRL).
-  const V z0x = vx * f.c0 + vy * f.s0, z0y = sg * (vx * f.s0 - vy * f.c0);
-  const V a0x = f.c0 * f.c1 + f.s0 * f.s1;
-  const V a0y = sg * (f.c1 * f.s0 - f.s1 * f.c0);
-  const V zx = -z0x * ch - z0y * sh, zy = z0x * sh - z0y * ch;  // z0 * (-ch, sh)
-  const V wx = a0x * x + a0y * sm, wy = a0y * x - a0x * sm;      // a0 * (x, -sm)
-  const Mask<V> within = InCcwArc(Splat<V>(1.0), Splat<V>(0.0), wx, wy, zx, zy, turn);
-  return may ? p + turn + (within ? 0.0 : kTwoPi) : kInf;
+  return (zs >= -low ? upper : kPi * norm) - 2.0 * low;
 }
 
 // ---- sin and cos ----
 
-// The polynomials of SinCos (dubins_path.cc) on [-pi/4, pi/4], for a double or a vector: Taylor
-// terms to r^15 and r^16 (the first omitted, r^17/17! and r^18/18!, are below half an ulp).
+// The polynomials of SinCos on [-pi/4, pi/4], for a double or a vector: Taylor terms to r^15
+// and r^16 (the first omitted, r^17/17! and r^18/18!, are below half an ulp).
 template <class T>
 SENSEPATH_LANES void SinCosPolynomials(T r, T& sr, T& cr) {
   const T r2 = r * r;
@@ -316,6 +239,230 @@ constexpr double kTwoOverPi = 0.63661977236758134308;
 constexpr double kPio2Hi = 1.57079632673412561417e+00;  // pi/2 to 33 bits
 constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
 constexpr double kRoundShift = 6755399441055744.0;      // 1.5 * 2^52
+
+// sin and cos per lane, within 1 ulp of libm for |x| < 1e5 and several times faster: the
+// quadrant q is read from the low bits of the rounding sum, and picks and signs the two per
+// lane with no branch. Lanes past 1e5 rad (where the two-part reduction loses bits) take libm.
+template <class V>
+SENSEPATH_LANES void SinCos(V x, V& s, V& c) {
+  if (Any<V>(!(Abs(x) < 1e5))) {
+    s = Lanewise<V>([&x](int i) { return std::sin(x[i]); });
+    c = Lanewise<V>([&x](int i) { return std::cos(x[i]); });
+    return;
+  }
+  const V shifted = x * kTwoOverPi + kRoundShift;
+  const V kd = shifted - kRoundShift;
+  const Mask<V> q = __builtin_bit_cast(Mask<V>, shifted);  // the rounded quadrant, low bits
+  const V r = (x - kd * kPio2Hi) - kd * kPio2Lo;
+  V sr, cr;
+  SinCosPolynomials(r, sr, cr);
+  const Mask<V> odd = (q & 1) != 0;
+  const V s0 = odd ? cr : sr, c0 = odd ? sr : cr;
+  s = (q & 2) != 0 ? -s0 : s0;
+  c = ((q + 1) & 2) != 0 ? -c0 : c0;
+}
+
+// ---- the words ----
+
+// The geometry shared by every word, in units of rho, in the world frame (the thesis's
+// rotation into the start frame, §1.2.2, is not needed: every formula is invariant).
+template <class V>
+struct FrameV {
+  V X, Y;  // goal minus start, over rho
+  V c0, s0, c1, s1;
+  V tangent, tangent_sqrt;  // the rounding of a squared centre distance, and its square root
+};
+
+// The rounding of a squared distance between turn centres, from the pair's scale S (the sum of
+// the magnitudes of the four coordinates, over rho), with u = 2^-53: a centre coordinate (a
+// difference of positions over rho, plus a sine and a cosine) is rounded by at most
+// u (5 S + 12), so the square of a distance l <= 4 by 2 l times two of them plus 3 u l^2,
+// at most 40 u (S + 4).
+template <class V>
+SENSEPATH_LANES void SetTangent(FrameV<V>& f, V scale) {
+  f.tangent = 40.0 * 0x1p-53 * (scale + 4.0);
+  f.tangent_sqrt = Sqrt(f.tangent);
+}
+// The widest window of an end arc: how far below zero a turn can come out (for the lower
+// bounds that skip words).
+template <class V>
+SENSEPATH_LANES V WindowMax(const FrameV<V>& f) {
+  return kAngleRound + f.tangent_sqrt;
+}
+
+// LSL (sg = +1) or RSR (sg = -1): V = (vx, vy), |V| = l, joins the end circles (left centre of a
+// pose is pos + (-s, c), right centre pos + (s, -c)); the straight is V itself. The two turns
+// sum to the heading change m (LSL: counter-clockwise from the start heading to the goal's;
+// RSR: clockwise) when V lies on the arc between the headings, else to m + 2*pi: only a square
+// root is needed. When |V| is below kArcSlack every direction is on the arc.
+template <class V>
+struct SameSideGeometry {
+  V vx, vy, l2, l;
+  Mask<V> inside;  // the straight lies between the headings: t + q = m
+};
+template <class V>
+SENSEPATH_LANES SameSideGeometry<V> SameSide(const FrameV<V>& f, V sg, V m) {
+  SameSideGeometry<V> g;
+  g.vx = (f.X - sg * f.s1) + sg * f.s0;
+  g.vy = (f.Y + sg * f.c1) - sg * f.c0;
+  g.l2 = g.vx * g.vx + g.vy * g.vy;
+  g.l = Sqrt(g.l2);
+  // LSL turns from the start heading u to the goal's w; RSR from the goal's to the start's.
+  const Mask<V> left = sg > 0.0;
+  const V ux = left ? f.c0 : f.c1, uy = left ? f.s0 : f.s1;
+  const V wx = left ? f.c1 : f.c0, wy = left ? f.s1 : f.s0;
+  g.inside = InCcwArc(ux, uy, wx, wy, g.vx, g.vy, m, Splat<V>(kArcSlack));
+  return g;
+}
+template <class V>
+SENSEPATH_LANES V SameSideLength(const SameSideGeometry<V>& g, V m) {
+  return g.l + m + (g.inside ? 0.0 : kTwoPi);
+}
+
+// LSR (sg = +1) or RSL (sg = -1): V joins the start's and the goal's end circles of opposite
+// sides; V = e (p - 2i) for LSR, e (p + 2i) for RSL, e the straight's unit direction, so
+// p = sqrt(|V|^2 - 4) (circles that overlap by rounding are tangent: p = 0). The turns t (from
+// the start heading u to e) and q (from e to the goal heading w) are given as z = |z| e(angle)
+// with |z| = |V|^2, and their window: an end arc is known to `window` rad (p near 0 knows e's
+// direction only to the square root of the rounding).
+template <class V>
+struct MixedCentres {
+  V vx, vy, d2;  // d2 = |V|^2 - 4
+};
+template <class V>
+SENSEPATH_LANES MixedCentres<V> MixedCircles(const FrameV<V>& f, V sg) {
+  MixedCentres<V> g;
+  g.vx = (f.X + sg * f.s1) + sg * f.s0;
+  g.vy = (f.Y - sg * f.c1) - sg * f.c0;
+  g.d2 = (g.vx * g.vx + g.vy * g.vy) - 4.0;
+  return g;
+}
+template <class V>
+SENSEPATH_LANES Mask<V> MixedFeasible(const FrameV<V>& f, const MixedCentres<V>& g) {
+  return g.d2 >= -f.tangent;
+}
+template <class V>
+struct MixedTurns {
+  V norm, tc, ts, qc, qs, window;
+};
+template <class V>
+SENSEPATH_LANES MixedTurns<V> MixedArcs(const FrameV<V>& f, V sg, const MixedCentres<V>& g, V p) {
+  MixedTurns<V> a;
+  // e |V|^2 = V (p +- 2i); its length is |V| sqrt(p^2 + 4) = |V|^2.
+  const V ex = g.vx * p - 2.0 * sg * g.vy, ey = 2.0 * sg * g.vx + g.vy * p;
+  a.norm = g.d2 + 4.0;
+  a.tc = f.c0 * ex + f.s0 * ey;
+  a.ts = sg * (f.c0 * ey - f.s0 * ex);
+  a.qc = f.c1 * ex + f.s1 * ey;
+  a.qs = sg * (f.c1 * ey - f.s1 * ex);
+  // e turns by d(atan(p/2)) = dp/2 per unit of p: an error dp from rounding turns it by dp/2,
+  // and dp is about tangent / (2 p), at most the square root of tangent.
+  a.window = kAngleRound + f.tangent / (p + f.tangent_sqrt);
+  return a;
+}
+
+// The length of LSR / RSL, +infinity where the word does not exist or cannot beat `best`.
+// `min_turn` is a lower bound on t + q from the heading change alone (t - q is the heading
+// change). The turns are bounded without inverse trigonometry first; t + q takes one atan2: the
+// two half angles multiplied as complex numbers, their sum in [-window, 2*pi - window). With
+// best = +infinity and min_turn = 0 every feasible lane is computed.
+template <class V>
+SENSEPATH_LANES V MixedLength(const FrameV<V>& f, V sg, V min_turn, V best) {
+  const MixedCentres<V> g = MixedCircles(f, sg);
+  // Infeasible, or p + min_turn >= best already (tested on squares, before the square root).
+  const V slack = best - min_turn;
+  const Mask<V> candidate = MixedFeasible(f, g) & (slack > 0.0) & (g.d2 < slack * slack);
+  if (!Any<V>(candidate)) return Splat<V>(kInf);
+  const V p = Sqrt(g.d2);
+  MixedTurns<V> a = MixedArcs(f, sg, g, p);
+  const V low = a.window * a.norm;
+  const V room = best - p;
+  const Mask<V> may = candidate & (room > min_turn) &
+                      (ScaledAngleLowerBound(a.tc, a.ts, a.norm, low) +
+                           ScaledAngleLowerBound(a.qc, a.qs, a.norm, low) <
+                       room * a.norm);
+  if (!Any<V>(may)) return Splat<V>(kInf);
+  // Lanes that cannot win get angle 0 inputs, so the atan2 sees no zero vector.
+  const V norm = may ? a.norm : 1.0;
+  a.tc = may ? a.tc : 1.0;
+  a.ts = may ? a.ts : 0.0;
+  a.qc = may ? a.qc : 1.0;
+  a.qs = may ? a.qs : 0.0;
+  V ax, ay, bx, by;
+  HalfAngle(a.tc, a.ts, norm, low, ax, ay);
+  HalfAngle(a.qc, a.qs, norm, low, bx, by);
+  V half = Atan2(ax * by + ay * bx, ax * bx - ay * by);  // (t + q) / 2
+  half = half < -a.window ? half + kTwoPi : half;
+  // End arcs that sum a little below zero are both zero (as Segments() makes them).
+  half = half > 0.0 ? half : 0.0;
+  return may ? p + 2.0 * half : kInf;
+}
+
+// RLR (sg = +1, V = (vx, vy) of the right circles) or LRL (sg = -1, the left circles): the
+// middle circle touches both end circles, a triangle of sides 2, 2, |V| = l (feasible while
+// l <= 4, tangent circles included). Its angle mu at the middle centre has cos(mu) = x =
+// 1 - l^2/8, sin(mu/2) = sh = l/4, cos(mu/2) = ch, and the middle arc is p = 2*pi - mu (Dubins:
+// in a shortest CCC path it exceeds pi). The end arcs sum to `turn` (the heading change m of the
+// end arcs' sense plus p, in [-window, 2*pi - window)) or turn + 2*pi, by whether the first arc
+// t is at most `turn`, decided with no atan2 of t: RLR's t is the angle of z = (u / V) e(p/2),
+// LRL's of (V / u) e(p/2), e(p/2) = (-ch, sh); `turn` is the angle of w = (u / w) e(p) (RLR)
+// or (w / u) e(p) (LRL), e(p) = (x, -sin(mu)): an arc test. |z| = l, |w| = 1.
+template <class V>
+struct CccArcs {
+  V p, turn, zx, zy, wx, wy, window;
+  Mask<V> within;  // t <= turn: t + q = turn
+};
+template <class V>
+SENSEPATH_LANES Mask<V> CccFeasible(const FrameV<V>& f, V l2) {
+  return l2 <= 16.0 + f.tangent;
+}
+template <class V>
+SENSEPATH_LANES CccArcs<V> Ccc(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, V m) {
+  CccArcs<V> a;
+  const V sh = 0.25 * l, ch = Sqrt((16.0 - l2) * (1.0 / 16.0));
+  const V x = 1.0 - l2 / 8.0 > -1.0 ? 1.0 - l2 / 8.0 : -1.0;
+  a.p = kTwoPi - 2.0 * Atan2(sh, ch);  // mu = 2 asin(l/4)
+  // mu = 2 asin(l/4) moves by about tangent / (16 ch) per rounding of l^2, at most by the
+  // square root of tangent near l = 4; t moves by half of it, turn by all of it.
+  a.window = kAngleRound + f.tangent / (4.0 * ch + f.tangent_sqrt);
+  const V s = m + a.p;  // in [pi, 4*pi)
+  a.turn = s >= 2.0 * kTwoPi - a.window ? s - 2.0 * kTwoPi : s >= kTwoPi - a.window ? s - kTwoPi : s;
+  const V sm = 2.0 * sh * ch;
+  // z0 = u / V (RLR) or V / u (LRL); a0 = u / w (RLR) or w / u (LRL).
+  const V z0x = vx * f.c0 + vy * f.s0, z0y = sg * (vx * f.s0 - vy * f.c0);
+  const V a0x = f.c0 * f.c1 + f.s0 * f.s1;
+  const V a0y = sg * (f.c1 * f.s0 - f.s1 * f.c0);
+  a.zx = -z0x * ch - z0y * sh;  // z0 * (-ch, sh)
+  a.zy = z0x * sh - z0y * ch;
+  a.wx = a0x * x + a0y * sm;  // a0 * (x, -sm)
+  a.wy = a0y * x - a0x * sm;
+  a.within = InCcwArc(Splat<V>(1.0), Splat<V>(0.0), a.wx, a.wy, a.zx, a.zy, a.turn, a.window * l);
+  return a;
+}
+
+// The length of RLR / LRL, +infinity where the word does not exist or cannot beat `best`.
+// First a bound with no inverse trigonometry: with y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3
+// on [0, 1], p lies in [p_lo, p_hi], and the end arcs turn at least the heading change left
+// over.
+template <class V>
+SENSEPATH_LANES V CccLength(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, V m, V best) {
+  const Mask<V> near = CccFeasible(f, l2);
+  if (!Any<V>(near)) return Splat<V>(kInf);
+  const V y = 0.25 * l, y3 = y * y * y;
+  const V p_lo = kTwoPi - 2.0 * (y + (0.5 * kPi - 1.0) * y3);
+  const V p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
+  V a = m + p_lo;  // in [0, 4*pi) up to rounding
+  a = a >= kTwoPi ? a - kTwoPi : a;
+  a = a >= kTwoPi ? a - kTwoPi : a;
+  const V window = WindowMax(f);
+  const V bound = p_lo + (a + (p_hi - p_lo) < kTwoPi - window ? a : 0.0) - window;
+  const Mask<V> may = near & (bound < best);
+  if (!Any<V>(may)) return Splat<V>(kInf);
+  const CccArcs<V> c = Ccc(f, sg, vx, vy, l, l2, m);
+  // End arcs that sum a little below zero are both zero (as Segments() makes them).
+  const V ends = c.within ? (c.turn > 0.0 ? c.turn : 0.0) : c.turn + kTwoPi;
+  return may ? c.p + ends : kInf;
+}
 
 }  // namespace
 }  // namespace sensepath::dubins

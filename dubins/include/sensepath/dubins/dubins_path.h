@@ -15,8 +15,14 @@
 //     that have it, every word computed branch-free (about half the time per pair).
 //   * DubinsShortest() / DubinsAllWords(): the words with their three segment lengths, for
 //     paths, `sensepath dubins --all` and the tests.
-// Lengths are exact up to rounding; angles within 1e-9 rad of a full turn are taken as zero (a
-// shortest path never makes a full loop), so near-degenerate inputs never add a spurious 2*pi.
+// Lengths are exact up to rounding, and exact at the edges of the words' existence, where
+// optimizers converge (zero-length turns and straights, tangent circles, coincident poses): each
+// boundary decision is taken with a tolerance at the level of the inputs' rounding and resolved
+// to the shorter side, so rounding never adds a spurious full turn (2*pi*rho) or declares a
+// word that exists infeasible. Near a tangency of circles the straight or middle arc is known
+// only to the square root of that rounding (about 1e-7 rho for coordinates within a few rho of
+// the origin, growing as the square root of their magnitude); the length stays exact to first
+// order there, the segments reach the goal within that square root.
 
 #include <array>
 #include <span>

@@ -1,5 +1,5 @@
-// DubinsShortestLengths' kernel for AVX2 (see batch_avx2.h): four pose pairs per vector, the
-// words of lanes.h for all four lanes at once, the shortest per lane.
+// The kernels of lanes.h built for AVX2 (see batch_avx2.h): one pair (DubinsShortestLength),
+// and four pose pairs per vector (DubinsShortestLengths), the shortest per lane.
 #include "batch_avx2.h"
 
 #include <cmath>
@@ -10,20 +10,17 @@
 namespace sensepath::dubins::avx2 {
 namespace {
 
-// The shortest normalised length of four pairs, m the counter-clockwise heading changes. The
-// mixed and CCC words are skipped when no lane can beat the best so far (their cheap lower
-// bounds, as in the one-pair kernel).
+// The shortest normalised length of four pairs, m the counter-clockwise heading changes: the
+// one-pair kernel's words and their order (so the same bits), one pair per lane.
 SENSEPATH_LANES V4 Shortest(const FrameV<V4>& f, V4 m_ccw) {
   const V4 plus = Splat<V4>(1.0), minus = Splat<V4>(-1.0);
   const V4 m_cw = m_ccw > 0.0 ? kTwoPi - m_ccw : 0.0;
   const SameSideGeometry<V4> left = SameSide(f, plus, m_ccw), right = SameSide(f, minus, m_cw);
-  V4 best = Min(SameSideLength(left, m_ccw), SameSideLength(right, m_cw));
-  V4 min_turn = Min(m_ccw, m_cw) - 2.0 * WindowMax(f);
-  min_turn = min_turn > 0.0 ? min_turn : 0.0;
-  best = Min(best, MixedLength(f, plus, min_turn, best));
-  best = Min(best, MixedLength(f, minus, min_turn, best));
-  best = Min(best, CccLength(f, plus, right.vx, right.vy, right.l, right.l2, m_cw, best));
-  return Min(best, CccLength(f, minus, left.vx, left.vy, left.l, left.l2, m_ccw, best));
+  const V4 same = Min(SameSideLength(left, m_ccw), SameSideLength(right, m_cw));
+  const V4 mixed = Min(MixedLength(f, plus, m_ccw), MixedLength(f, minus, m_cw));
+  const V4 ccc = Min(CccLength(f, plus, right.vx, right.vy, right.l, right.l2, m_cw),
+                     CccLength(f, minus, left.vx, left.vy, left.l, left.l2, m_ccw));
+  return Min(Min(same, mixed), ccc);
 }
 
 template <class T>
@@ -32,6 +29,15 @@ SENSEPATH_LANES void Read4(const void* array, size_t i, T (&out)[4]) {
 }
 
 }  // namespace
+
+double ShortestLength(const Xyh& from, const Xyh& to, double rho) {
+  return PairShortestLength(from.x, from.y, from.heading, to.x, to.y, to.heading, rho);
+}
+
+double ShortestLength(const Endpoint& from, const Endpoint& to, double rho) {
+  return rho * PairShortest(MakePairFrame(from.x, from.y, from.c, from.s, from.heading, to.x, to.y,
+                                          to.c, to.s, to.heading, rho));
+}
 
 void ShortestLengths(const void* from, const void* to, size_t n, double rho, double* out) {
   const double inv = 1.0 / rho;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "batch_avx2.h"
@@ -15,30 +18,9 @@ namespace sensepath::dubins {
 
 namespace {
 
-// One pose pair in units of rho (the world frame: every formula is invariant under rotation),
-// with the counter-clockwise heading change m in [0, 2*pi).
-struct Frame {
-  FrameV<V2> v;  // both lanes alike
-  double m;
-};
-
-inline Frame MakeFrame(const DubinsEndpoint& a, const DubinsEndpoint& b, double rho) {
-  const double inv = 1.0 / rho;
-  const double X = (b.x - a.x) * inv, Y = (b.y - a.y) * inv;
-  Frame f;
-  f.v.X = Splat<V2>(X);
-  f.v.Y = Splat<V2>(Y);
-  f.v.c0 = Splat<V2>(a.c);
-  f.v.s0 = Splat<V2>(a.s);
-  f.v.c1 = Splat<V2>(b.c);
-  f.v.s1 = Splat<V2>(b.s);
-  SetTangent(f.v, Splat<V2>(((std::abs(a.x) + std::abs(a.y)) + (std::abs(b.x) + std::abs(b.y))) * inv));
-  f.m = Mod2Pi(b.heading - a.heading);
-  return f;
+inline PairFrame MakeFrame(const DubinsEndpoint& a, const DubinsEndpoint& b, double rho) {
+  return MakePairFrame(a.x, a.y, a.c, a.s, a.heading, b.x, b.y, b.c, b.s, b.heading, rho);
 }
-
-// The heading changes of the two turn senses: counter-clockwise m, clockwise 2*pi - m.
-inline double Clockwise(double m) { return m > 0.0 ? kTwoPi - m : 0.0; }
 
 DubinsPath Infeasible(Word w, double rho) {
   DubinsPath p;
@@ -54,7 +36,7 @@ inline double Angle(double y, double x) { return std::atan2(y, x); }
 
 // Exact segments of one word, taking every boundary decision of the length kernel from the
 // same geometry (lanes.h), so that the two agree: lane 0 of a V2 holds the word.
-DubinsPath Segments(Word word, const Frame& f, double rho) {
+DubinsPath Segments(Word word, const PairFrame& f, double rho) {
   DubinsPath out;
   out.word = word;
   out.rho = rho;
@@ -89,12 +71,10 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
       const MixedCentres<V2> g = MixedCircles(f.v, sg);
       if (!MixedFeasible(f.v, g)[0]) return Infeasible(word, rho);
       const V2 p = Sqrt(g.d2);
-      const MixedTurns<V2> a = MixedArcs(f.v, sg, g, p);
-      const V2 low = a.window * a.norm;
-      V2 ax, ay, bx, by;
-      HalfAngle(a.tc, a.ts, a.norm, low, ax, ay);
-      HalfAngle(a.qc, a.qs, a.norm, low, bx, by);
-      double t = 2.0 * Angle(ay[0], ax[0]), q = 2.0 * Angle(by[0], bx[0]);
+      const MixedTurn<V2> a = MixedFirstTurn(f.v, sg, g, p);
+      V2 tv, qv;
+      MixedTurns(a, Atan2(a.ts, a.tc), Splat<V2>(word == Word::kLSR ? m_ccw : m_cw), tv, qv);
+      double t = tv[0], q = qv[0];
       // An end arc a little below zero (within its window: the rounding of a tangency) goes
       // into the other end arc, so that the length is the kernel's; the heading then moves by
       // twice that arc, within the rounding the window stands for.
@@ -144,42 +124,15 @@ DubinsPath Segments(Word word, const Frame& f, double rho) {
   return Infeasible(word, rho);
 }
 
-// The fast kernel (lanes.h): the shortest normalised length and its word, the mirror words of
-// each pair in the two lanes of a V2, words bounded from below first so that their inverse
-// trigonometry is computed only if they can win.
-[[gnu::always_inline]] inline double Shortest(const Frame& f, Word* best_word) {
-  const V2 sg = {1.0, -1.0};
-  const double m_ccw = f.m, m_cw = Clockwise(f.m);
-  const V2 m = {m_ccw, m_cw};
-  const SameSideGeometry<V2> same = SameSide(f.v, sg, m);  // LSL's and RSR's end circles
-  const V2 csc = SameSideLength(same, m);
-  double best = csc[1] < csc[0] ? csc[1] : csc[0];
-  Word word = csc[1] < csc[0] ? Word::kRSR : Word::kLSL;
-  // t + q >= |t - q|, the heading change either way, less the end arcs' windows.
-  const double min_turn = std::max(0.0, std::min(m_ccw, m_cw) - 2.0 * WindowMax(f.v)[0]);
-  const V2 mixed = MixedLength(f.v, sg, Splat<V2>(min_turn), Splat<V2>(best));
-  if (mixed[0] < best) {
-    best = mixed[0];
-    word = Word::kLSR;
-  }
-  if (mixed[1] < best) {
-    best = mixed[1];
-    word = Word::kRSL;
-  }
-  // CCC over the same-side centres: RLR joins the right circles (RSR's lane), LRL the left.
-  auto swap = [](V2 a) { return V2{a[1], a[0]}; };
-  const V2 ccc = CccLength(f.v, sg, swap(same.vx), swap(same.vy), swap(same.l), swap(same.l2),
-                           swap(m), Splat<V2>(best));
-  if (ccc[0] < best) {
-    best = ccc[0];
-    word = Word::kRLR;
-  }
-  if (ccc[1] < best) {
-    best = ccc[1];
-    word = Word::kLRL;
-  }
-  *best_word = word;
-  return best;
+// The word the kernel picks: the first of the shortest, in kAllWords order.
+Word ShortestWord(const PairFrame& f) {
+  V2 same, mixed, ccc;
+  PairWordLengths(f, same, mixed, ccc);
+  const double lengths[kWordCount] = {same[0], same[1], mixed[0], mixed[1], ccc[0], ccc[1]};
+  int k = 0;
+  for (int i = 1; i < kWordCount; ++i)
+    if (lengths[i] < lengths[k]) k = i;
+  return kAllWords[k];
 }
 
 }  // namespace
@@ -214,36 +167,17 @@ DubinsEndpoint::DubinsEndpoint(double px, double py, double heading_rad)
   c = cv[0];
 }
 
-double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho) {
-  Word w;
-  return rho * Shortest(MakeFrame(from, to, rho), &w);
-}
-
-double DubinsShortestLength(const Pose& from, const Pose& to, double rho) {
-  // Both headings' sine and cosine in one vector.
-  V2 s, c;
-  SinCos(V2{from.heading, to.heading}, s, c);
-  DubinsEndpoint a, b;
-  a.x = from.x;
-  a.y = from.y;
-  a.c = c[0];
-  a.s = s[0];
-  a.heading = from.heading;
-  b.x = to.x;
-  b.y = to.y;
-  b.c = c[1];
-  b.s = s[1];
-  b.heading = to.heading;
-  return DubinsShortestLength(a, b, rho);
-}
-
 namespace {
 
 #if defined(SENSEPATH_DUBINS_AVX2)
-// The AVX2 kernel (dubins_batch_avx2.cc) was built; does this CPU run it? The pairs past the
-// last multiple of four go one by one.
+// The AVX2 build of the kernels (dubins_batch_avx2.cc) was compiled; does this CPU run it?
+// SENSEPATH_DUBINS_PORTABLE=1 in the environment makes every call use the portable build
+// (the same lengths, to the last bit), so that its tests also run on CPUs with AVX2.
 bool HaveAvx2Kernel() {
-  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool have = [] {
+    const char* portable = std::getenv("SENSEPATH_DUBINS_PORTABLE");
+    return __builtin_cpu_supports("avx2") && !(portable && std::string(portable) == "1");
+  }();
   return have;
 }
 #endif
@@ -257,6 +191,10 @@ static_assert(sizeof(DubinsEndpoint) == sizeof(avx2::Endpoint) &&
               offsetof(DubinsEndpoint, c) == offsetof(avx2::Endpoint, c) &&
               offsetof(DubinsEndpoint, s) == offsetof(avx2::Endpoint, s) &&
               offsetof(DubinsEndpoint, heading) == offsetof(avx2::Endpoint, heading));
+static_assert(static_cast<int>(Word::kLSL) == 0 && static_cast<int>(Word::kRSR) == 1 &&
+              static_cast<int>(Word::kLSR) == 2 && static_cast<int>(Word::kRSL) == 3 &&
+              static_cast<int>(Word::kRLR) == 4 && static_cast<int>(Word::kLRL) == 5,
+              "PairWordLengths' lanes are in kAllWords order");
 
 void CheckSizes(size_t from, size_t to, size_t out) {
   if (from != to || to != out)
@@ -264,6 +202,30 @@ void CheckSizes(size_t from, size_t to, size_t out) {
 }
 
 }  // namespace
+
+double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho) {
+#if defined(SENSEPATH_DUBINS_AVX2)
+  if (HaveAvx2Kernel()) {
+    avx2::Endpoint a, b;
+    std::memcpy(&a, &from, sizeof a);
+    std::memcpy(&b, &to, sizeof b);
+    return avx2::ShortestLength(a, b, rho);
+  }
+#endif
+  return rho * PairShortest(MakeFrame(from, to, rho));
+}
+
+double DubinsShortestLength(const Pose& from, const Pose& to, double rho) {
+#if defined(SENSEPATH_DUBINS_AVX2)
+  if (HaveAvx2Kernel()) {
+    avx2::Xyh a, b;
+    std::memcpy(&a, &from, sizeof a);
+    std::memcpy(&b, &to, sizeof b);
+    return avx2::ShortestLength(a, b, rho);
+  }
+#endif
+  return PairShortestLength(from.x, from.y, from.heading, to.x, to.y, to.heading, rho);
+}
 
 void DubinsShortestLengths(std::span<const Pose> from, std::span<const Pose> to, double rho,
                            std::span<double> out) {
@@ -296,17 +258,15 @@ DubinsPath DubinsWord(Word word, const Pose& from, const Pose& to, double rho) {
 }
 
 std::array<DubinsPath, kWordCount> DubinsAllWords(const Pose& from, const Pose& to, double rho) {
-  const Frame f = MakeFrame(DubinsEndpoint(from), DubinsEndpoint(to), rho);
+  const PairFrame f = MakeFrame(DubinsEndpoint(from), DubinsEndpoint(to), rho);
   std::array<DubinsPath, kWordCount> all;
   for (int i = 0; i < kWordCount; ++i) all[i] = Segments(kAllWords[i], f, rho);
   return all;
 }
 
 DubinsPath DubinsShortest(const Pose& from, const Pose& to, double rho) {
-  const Frame f = MakeFrame(DubinsEndpoint(from), DubinsEndpoint(to), rho);
-  Word word;
-  Shortest(f, &word);
-  return Segments(word, f, rho);
+  const PairFrame f = MakeFrame(DubinsEndpoint(from), DubinsEndpoint(to), rho);
+  return Segments(ShortestWord(f), f, rho);
 }
 
 }  // namespace sensepath::dubins

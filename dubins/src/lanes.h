@@ -1,16 +1,17 @@
 #pragma once
 // The Dubins kernel of dubins_path.h, private to dubins/src. Written once over SIMD vectors of
 // doubles (GCC's vector extension), so that it serves two layouts:
-//   * one pose pair at a time (dubins_path.cc), with the six words in mirror pairs (LSL/RSR,
-//     LSR/RSL, RLR/LRL) whose formulas differ only in signs, one word per lane of a two-double
-//     vector: a pair of words costs about one word's latency and no branch picks between
-//     unpredictable outcomes; cheap lower bounds skip the inverse trigonometry of words that
-//     cannot win;
-//   * many pairs at a time (dubins_batch_avx2.cc, DubinsShortestLengths), four pairs per
-//     AVX2 vector, one word per call.
+//   * one pose pair at a time (DubinsShortestLength), with the six words in mirror pairs
+//     (LSL/RSR, LSR/RSL, RLR/LRL) whose formulas differ only in signs, one word per lane of a
+//     two-double vector: a pair of words costs about one word's latency, and the three pairs,
+//     independent of each other, overlap;
+//   * many pairs at a time (DubinsShortestLengths), four pairs per AVX2 vector, one word per
+//     call.
 // `sg` is the word's sign: +1 for the first word of a mirror pair, -1 for the second. The
-// lengths (the fast kernel) and the segments (Segments() in dubins_path.cc) are built from the
-// same geometry functions below, so that they take the same decision at every boundary.
+// lengths (the fast kernels) and the segments (Segments() in dubins_path.cc) are built from the
+// same geometry functions below, so that they take the same decision at every boundary; both
+// kernels do the same operations per word in the same order (and the files are built without
+// fused multiply-add contraction), so they give the same bits.
 //
 // Everything here has internal linkage (the anonymous namespace): this header is compiled
 // both for the baseline ISA and, in dubins_batch_avx2.cc, with AVX2 enabled. Shared inline
@@ -103,10 +104,15 @@ template <class V>
 SENSEPATH_LANES V Splat(double a) {
   return Lanewise<V>([a](int) { return a; });
 }
+// Whether any lane of a mask is set (the sign bits, in one instruction where the ISA has it).
 template <class V>
 SENSEPATH_LANES bool Any(Mask<V> m) {
   if constexpr (kLanes<V> == 2) {
+#if defined(__SSE2__)
+    return _mm_movemask_pd(__builtin_bit_cast(__m128d, m)) != 0;
+#else
     return (m[0] | m[1]) != 0;
+#endif
   } else {
 #if defined(__AVX__)
     return _mm256_movemask_pd(__builtin_bit_cast(__m256d, m)) != 0;
@@ -166,6 +172,17 @@ SENSEPATH_LANES Mask<V> InCcwArc(V ux, V uy, V wx, V wy, V vx, V vy, V m, V slac
   return (small & after_u & before_w & ahead) | (~small & (after_u | before_w));
 }
 
+#if defined(__AVX2__)
+// trunc(t) per lane as a double (t in [0, 17), clamped by the caller) and table[trunc(t)]: one
+// conversion and one gather for the four lanes.
+SENSEPATH_LANES void TableLookup(V4 t, const double* table, V4& k, V4& value) {
+  const __m128i i = _mm256_cvttpd_epi32(__builtin_bit_cast(__m256d, t));
+  k = __builtin_bit_cast(V4, _mm256_cvtepi32_pd(i));
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  value = __builtin_bit_cast(V4, _mm256_mask_i32gather_pd(_mm256_setzero_pd(), table, i, all, 8));
+}
+#endif
+
 // atan2(y, x) in (-pi, pi] per lane to within about 1 ulp, without libm's call and branches:
 // the ratio t = min/max of |x|, |y| is reduced by the nearest c = k/16 with
 // atan(t) = atan(c) + atan((t - c) / (1 + t c)), done as one division of the unreduced
@@ -182,39 +199,33 @@ SENSEPATH_LANES V Atan2(V y, V x) {
   const V ax = Abs(x), ay = Abs(y);
   const Mask<V> steep = ay > ax;
   const V num = steep ? ax : ay, den = steep ? ay : ax;
-  const V t = num / den * 16.0 + 0.5;
-  auto index = [&t](int i) { return t[i] >= 0.0 && t[i] < 17.0 ? static_cast<int>(t[i]) : 0; };
-  const V c = Lanewise<V>([&](int i) { return index(i) * (1.0 / 16.0); });
-  const V table = Lanewise<V>([&](int i) { return kAtanK16[index(i)]; });
+  // The nearest k/16 to num/den (0 for a NaN lane): two lanes by scalar conversions, four by
+  // one vector conversion and a gather (the faster on each; the same k).
+  V t = num / den * 16.0 + 0.5;
+  V c, table;
+#if defined(__AVX2__)
+  if constexpr (kLanes<V> == 4) {
+    t = t > 0.0 ? t : 0.0;
+    t = t < 16.5 ? t : 16.5;
+    TableLookup(t, kAtanK16, c, table);
+    c *= 1.0 / 16.0;
+  } else
+#endif
+  {
+    auto index = [&t](int i) { return t[i] >= 0.0 && t[i] < 17.0 ? static_cast<int>(t[i]) : 0; };
+    c = Lanewise<V>([&](int i) { return index(i) * (1.0 / 16.0); });
+    table = Lanewise<V>([&](int i) { return kAtanK16[index(i)]; });
+  }
   const V u = (num - c * den) / (den + c * num);
-  const V u2 = u * u;
-  V r = table + (u + u * u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 +
-                                                                             u2 * (-1.0 / 11))))));
+  // The odd Taylor series to u^11, its inner polynomial in u^2 evaluated by Estrin's scheme
+  // (a short dependency chain).
+  const V u2 = u * u, u4 = u2 * u2;
+  const V inner = ((-1.0 / 3 + u2 * (1.0 / 5)) + u4 * (-1.0 / 7 + u2 * (1.0 / 9))) +
+                  (u4 * u4) * (-1.0 / 11);
+  V r = table + (u + (u * u2) * inner);
   r = steep ? 0.5 * kPi - r : r;
   r = x < 0.0 ? kPi - r : r;
   return y < 0.0 ? -r : r;
-}
-
-// The half of the angle of z = (zc, zs), |z| = norm, as an unnormalised vector. The angle is
-// taken in [-window, 2*pi - window): a z just below the positive axis (zs >= -low, low =
-// window * norm) is a small negative angle, never nearly a full turn. Half-angle identities:
-// tan(a/2) = zs / (|z| + zc) = (|z| - zc) / zs; each is used where it is well conditioned.
-template <class V>
-SENSEPATH_LANES void HalfAngle(V zc, V zs, V norm, V low, V& hx, V& hy) {
-  const Mask<V> right = zc >= 0.0, upper = zs >= -low;
-  hx = right ? (upper ? norm + zc : -(norm + zc)) : zs;
-  hy = right ? (upper ? zs : -zs) : norm - zc;
-}
-
-// A lower bound on the angle of z = (zc, zs) taken as HalfAngle takes it, times |z| = norm,
-// with no inverse trigonometry and no division: for x = zc / norm, acos(x) >= (pi/2)(1 - x) on
-// [0, 1] (concave, above its chord) and acos(x) >= pi/2 - x on [-1, 0] (convex, above its
-// tangent); an angle past pi is at least pi; less the window (the angle may be a little below 0).
-template <class V>
-SENSEPATH_LANES V ScaledAngleLowerBound(V zc, V zs, V norm, V low) {
-  const V chord = 0.5 * kPi * (norm - zc), tangent = 0.5 * kPi * norm - zc;
-  const V upper = zc >= 0.0 ? chord : tangent;
-  return (zs >= -low ? upper : kPi * norm) - 2.0 * low;
 }
 
 // ---- sin and cos ----
@@ -252,14 +263,18 @@ SENSEPATH_LANES void SinCos(V x, V& s, V& c) {
   }
   const V shifted = x * kTwoOverPi + kRoundShift;
   const V kd = shifted - kRoundShift;
-  const Mask<V> q = __builtin_bit_cast(Mask<V>, shifted);  // the rounded quadrant, low bits
+  // The rounded quadrant q is in the low bits of the rounding sum: odd quadrants swap sine
+  // and cosine, quadrants 2 and 3 negate the sine, 1 and 2 the cosine. Integer lane
+  // operations only (and, subtract, shift: SSE2 has no 64-bit compare).
+  const Mask<V> q = __builtin_bit_cast(Mask<V>, shifted);
   const V r = (x - kd * kPio2Hi) - kd * kPio2Lo;
   V sr, cr;
   SinCosPolynomials(r, sr, cr);
-  const Mask<V> odd = (q & 1) != 0;
-  const V s0 = odd ? cr : sr, c0 = odd ? sr : cr;
-  s = (q & 2) != 0 ? -s0 : s0;
-  c = ((q + 1) & 2) != 0 ? -c0 : c0;
+  const Mask<V> odd = Mask<V>{} - (q & 1);  // all ones in odd quadrants
+  const Mask<V> bs = __builtin_bit_cast(Mask<V>, sr), bc = __builtin_bit_cast(Mask<V>, cr);
+  const Mask<V> s0 = (bc & odd) | (bs & ~odd), c0 = (bs & odd) | (bc & ~odd);
+  s = __builtin_bit_cast(V, s0 ^ ((q & 2) << 62));
+  c = __builtin_bit_cast(V, c0 ^ (((q + 1) & 2) << 62));
 }
 
 // ---- the words ----
@@ -282,12 +297,6 @@ template <class V>
 SENSEPATH_LANES void SetTangent(FrameV<V>& f, V scale) {
   f.tangent = 40.0 * 0x1p-53 * (scale + 4.0);
   f.tangent_sqrt = Sqrt(f.tangent);
-}
-// The widest window of an end arc: how far below zero a turn can come out (for the lower
-// bounds that skip words).
-template <class V>
-SENSEPATH_LANES V WindowMax(const FrameV<V>& f) {
-  return kAngleRound + f.tangent_sqrt;
 }
 
 // LSL (sg = +1) or RSR (sg = -1): V = (vx, vy), |V| = l, joins the end circles (left centre of a
@@ -321,10 +330,12 @@ SENSEPATH_LANES V SameSideLength(const SameSideGeometry<V>& g, V m) {
 
 // LSR (sg = +1) or RSL (sg = -1): V joins the start's and the goal's end circles of opposite
 // sides; V = e (p - 2i) for LSR, e (p + 2i) for RSL, e the straight's unit direction, so
-// p = sqrt(|V|^2 - 4) (circles that overlap by rounding are tangent: p = 0). The turns t (from
-// the start heading u to e) and q (from e to the goal heading w) are given as z = |z| e(angle)
-// with |z| = |V|^2, and their window: an end arc is known to `window` rad (p near 0 knows e's
-// direction only to the square root of the rounding).
+// p = sqrt(|V|^2 - 4) (circles that overlap by rounding are tangent: p = 0). The first turn t
+// (from the start heading u to e) is the angle of z = (tc, ts), |z| = |V|^2; the last turn q
+// (from e to the goal heading w) follows from t - q = m, the heading change in the sense of t
+// (the counter-clockwise one for LSR, the clockwise one for RSL). Both are taken in
+// [-window, 2*pi - window), the window wn / wd rad (p near 0 knows e's direction only to the
+// square root of the rounding).
 template <class V>
 struct MixedCentres {
   V vx, vy, d2;  // d2 = |V|^2 - 4
@@ -342,60 +353,49 @@ SENSEPATH_LANES Mask<V> MixedFeasible(const FrameV<V>& f, const MixedCentres<V>&
   return g.d2 >= -f.tangent;
 }
 template <class V>
-struct MixedTurns {
-  V norm, tc, ts, qc, qs, window;
+struct MixedTurn {
+  V tc, ts;  // the first turn's angle, as a vector
+  V wn, wd;  // the end arcs' window, wn / wd rad
 };
 template <class V>
-SENSEPATH_LANES MixedTurns<V> MixedArcs(const FrameV<V>& f, V sg, const MixedCentres<V>& g, V p) {
-  MixedTurns<V> a;
-  // e |V|^2 = V (p +- 2i); its length is |V| sqrt(p^2 + 4) = |V|^2.
+SENSEPATH_LANES MixedTurn<V> MixedFirstTurn(const FrameV<V>& f, V sg, const MixedCentres<V>& g,
+                                            V p) {
+  MixedTurn<V> a;
+  // e |V|^2 = V (p +- 2i).
   const V ex = g.vx * p - 2.0 * sg * g.vy, ey = 2.0 * sg * g.vx + g.vy * p;
-  a.norm = g.d2 + 4.0;
   a.tc = f.c0 * ex + f.s0 * ey;
   a.ts = sg * (f.c0 * ey - f.s0 * ex);
-  a.qc = f.c1 * ex + f.s1 * ey;
-  a.qs = sg * (f.c1 * ey - f.s1 * ex);
   // e turns by d(atan(p/2)) = dp/2 per unit of p: an error dp from rounding turns it by dp/2,
   // and dp is about tangent / (2 p), at most the square root of tangent.
-  a.window = kAngleRound + f.tangent / (p + f.tangent_sqrt);
+  a.wd = p + f.tangent_sqrt;
+  a.wn = kAngleRound * a.wd + f.tangent;
   return a;
 }
-
-// The length of LSR / RSL, +infinity where the word does not exist or cannot beat `best`.
-// `min_turn` is a lower bound on t + q from the heading change alone (t - q is the heading
-// change). The turns are bounded without inverse trigonometry first; t + q takes one atan2: the
-// two half angles multiplied as complex numbers, their sum in [-window, 2*pi - window). With
-// best = +infinity and min_turn = 0 every feasible lane is computed.
+// The end turns from the first turn's angle t_raw = atan2(ts, tc) in (-pi, pi]: t and q in
+// [-window, 2*pi - window) (a turn a little below zero stays a small negative).
 template <class V>
-SENSEPATH_LANES V MixedLength(const FrameV<V>& f, V sg, V min_turn, V best) {
+SENSEPATH_LANES void MixedTurns(const MixedTurn<V>& a, V t_raw, V m, V& t, V& q) {
+  t = t_raw * a.wd < -a.wn ? t_raw + kTwoPi : t_raw;
+  q = t - m;
+  q = q * a.wd < -a.wn ? q + kTwoPi : q;
+}
+
+// The length of LSR / RSL, +infinity where the word does not exist. One atan2.
+template <class V>
+SENSEPATH_LANES V MixedLength(const FrameV<V>& f, V sg, V m) {
   const MixedCentres<V> g = MixedCircles(f, sg);
-  // Infeasible, or p + min_turn >= best already (tested on squares, before the square root).
-  const V slack = best - min_turn;
-  const Mask<V> candidate = MixedFeasible(f, g) & (slack > 0.0) & (g.d2 < slack * slack);
-  if (!Any<V>(candidate)) return Splat<V>(kInf);
+  const Mask<V> feasible = MixedFeasible(f, g);
+  if (!Any<V>(feasible)) return Splat<V>(kInf);
   const V p = Sqrt(g.d2);
-  MixedTurns<V> a = MixedArcs(f, sg, g, p);
-  const V low = a.window * a.norm;
-  const V room = best - p;
-  const Mask<V> may = candidate & (room > min_turn) &
-                      (ScaledAngleLowerBound(a.tc, a.ts, a.norm, low) +
-                           ScaledAngleLowerBound(a.qc, a.qs, a.norm, low) <
-                       room * a.norm);
-  if (!Any<V>(may)) return Splat<V>(kInf);
-  // Lanes that cannot win get angle 0 inputs, so the atan2 sees no zero vector.
-  const V norm = may ? a.norm : 1.0;
-  a.tc = may ? a.tc : 1.0;
-  a.ts = may ? a.ts : 0.0;
-  a.qc = may ? a.qc : 1.0;
-  a.qs = may ? a.qs : 0.0;
-  V ax, ay, bx, by;
-  HalfAngle(a.tc, a.ts, norm, low, ax, ay);
-  HalfAngle(a.qc, a.qs, norm, low, bx, by);
-  V half = Atan2(ax * by + ay * bx, ax * bx - ay * by);  // (t + q) / 2
-  half = half < -a.window ? half + kTwoPi : half;
+  MixedTurn<V> a = MixedFirstTurn(f, sg, g, p);
+  // Lanes that do not exist get angle 0 inputs, so the atan2 sees no zero vector.
+  a.tc = feasible ? a.tc : 1.0;
+  a.ts = feasible ? a.ts : 0.0;
+  V t, q;
+  MixedTurns(a, Atan2(a.ts, a.tc), m, t, q);
   // End arcs that sum a little below zero are both zero (as Segments() makes them).
-  half = half > 0.0 ? half : 0.0;
-  return may ? p + 2.0 * half : kInf;
+  const V ends = t + q;
+  return feasible ? p + (ends > 0.0 ? ends : 0.0) : kInf;
 }
 
 // RLR (sg = +1, V = (vx, vy) of the right circles) or LRL (sg = -1, the left circles): the
@@ -406,10 +406,10 @@ SENSEPATH_LANES V MixedLength(const FrameV<V>& f, V sg, V min_turn, V best) {
 // end arcs' sense plus p, in [-window, 2*pi - window)) or turn + 2*pi, by whether the first arc
 // t is at most `turn`, decided with no atan2 of t: RLR's t is the angle of z = (u / V) e(p/2),
 // LRL's of (V / u) e(p/2), e(p/2) = (-ch, sh); `turn` is the angle of w = (u / w) e(p) (RLR)
-// or (w / u) e(p) (LRL), e(p) = (x, -sin(mu)): an arc test. |z| = l, |w| = 1.
+// or (w / u) e(p) (LRL), e(p) = (x, -sin(mu)): an arc test. |z| = l wd, |w| = 1.
 template <class V>
 struct CccArcs {
-  V p, turn, zx, zy, wx, wy, window;
+  V p, turn, zx, zy, wx, wy;
   Mask<V> within;  // t <= turn: t + q = turn
 };
 template <class V>
@@ -424,44 +424,90 @@ SENSEPATH_LANES CccArcs<V> Ccc(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, 
   a.p = kTwoPi - 2.0 * Atan2(sh, ch);  // mu = 2 asin(l/4)
   // mu = 2 asin(l/4) moves by about tangent / (16 ch) per rounding of l^2, at most by the
   // square root of tangent near l = 4; t moves by half of it, turn by all of it.
-  a.window = kAngleRound + f.tangent / (4.0 * ch + f.tangent_sqrt);
+  // The window is wn / wd rad; the tests below are multiplied by wd (no division).
+  const V wd = 4.0 * ch + f.tangent_sqrt, wn = kAngleRound * wd + f.tangent;
   const V s = m + a.p;  // in [pi, 4*pi)
-  a.turn = s >= 2.0 * kTwoPi - a.window ? s - 2.0 * kTwoPi : s >= kTwoPi - a.window ? s - kTwoPi : s;
+  a.turn = (s - 2.0 * kTwoPi) * wd >= -wn ? s - 2.0 * kTwoPi : (s - kTwoPi) * wd >= -wn ? s - kTwoPi : s;
   const V sm = 2.0 * sh * ch;
   // z0 = u / V (RLR) or V / u (LRL); a0 = u / w (RLR) or w / u (LRL).
   const V z0x = vx * f.c0 + vy * f.s0, z0y = sg * (vx * f.s0 - vy * f.c0);
   const V a0x = f.c0 * f.c1 + f.s0 * f.s1;
   const V a0y = sg * (f.c1 * f.s0 - f.s1 * f.c0);
-  a.zx = -z0x * ch - z0y * sh;  // z0 * (-ch, sh)
-  a.zy = z0x * sh - z0y * ch;
+  a.zx = (-z0x * ch - z0y * sh) * wd;  // z0 * (-ch, sh), times wd for the arc test
+  a.zy = (z0x * sh - z0y * ch) * wd;
   a.wx = a0x * x + a0y * sm;  // a0 * (x, -sm)
   a.wy = a0y * x - a0x * sm;
-  a.within = InCcwArc(Splat<V>(1.0), Splat<V>(0.0), a.wx, a.wy, a.zx, a.zy, a.turn, a.window * l);
+  a.within = InCcwArc(Splat<V>(1.0), Splat<V>(0.0), a.wx, a.wy, a.zx, a.zy, a.turn, wn * l);
   return a;
 }
 
-// The length of RLR / LRL, +infinity where the word does not exist or cannot beat `best`.
-// First a bound with no inverse trigonometry: with y + y^3/6 <= asin(y) <= y + (pi/2 - 1) y^3
-// on [0, 1], p lies in [p_lo, p_hi], and the end arcs turn at least the heading change left
-// over.
+// The length of RLR / LRL, +infinity where the word does not exist.
 template <class V>
-SENSEPATH_LANES V CccLength(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, V m, V best) {
+SENSEPATH_LANES V CccLength(const FrameV<V>& f, V sg, V vx, V vy, V l, V l2, V m) {
   const Mask<V> near = CccFeasible(f, l2);
   if (!Any<V>(near)) return Splat<V>(kInf);
-  const V y = 0.25 * l, y3 = y * y * y;
-  const V p_lo = kTwoPi - 2.0 * (y + (0.5 * kPi - 1.0) * y3);
-  const V p_hi = kTwoPi - 2.0 * (y + y3 / 6.0);
-  V a = m + p_lo;  // in [0, 4*pi) up to rounding
-  a = a >= kTwoPi ? a - kTwoPi : a;
-  a = a >= kTwoPi ? a - kTwoPi : a;
-  const V window = WindowMax(f);
-  const V bound = p_lo + (a + (p_hi - p_lo) < kTwoPi - window ? a : 0.0) - window;
-  const Mask<V> may = near & (bound < best);
-  if (!Any<V>(may)) return Splat<V>(kInf);
   const CccArcs<V> c = Ccc(f, sg, vx, vy, l, l2, m);
   // End arcs that sum a little below zero are both zero (as Segments() makes them).
   const V ends = c.within ? (c.turn > 0.0 ? c.turn : 0.0) : c.turn + kTwoPi;
-  return may ? c.p + ends : kInf;
+  return near ? c.p + ends : kInf;
+}
+
+// ---- one pair: the kernel of DubinsShortestLength ----
+
+// One pose pair in units of rho (both lanes alike), with the counter-clockwise heading change m
+// in [0, 2*pi). The endpoints' cosines and sines are given.
+struct PairFrame {
+  FrameV<V2> v;
+  double m;
+};
+SENSEPATH_LANES PairFrame MakePairFrame(double ax, double ay, double ac, double as, double ah,
+                                        double bx, double by, double bc, double bs, double bh,
+                                        double rho) {
+  const double inv = 1.0 / rho;
+  PairFrame f;
+  f.v.X = Splat<V2>((bx - ax) * inv);
+  f.v.Y = Splat<V2>((by - ay) * inv);
+  f.v.c0 = Splat<V2>(ac);
+  f.v.s0 = Splat<V2>(as);
+  f.v.c1 = Splat<V2>(bc);
+  f.v.s1 = Splat<V2>(bs);
+  SetTangent(f.v, Splat<V2>(((std::abs(ax) + std::abs(ay)) + (std::abs(bx) + std::abs(by))) * inv));
+  f.m = Mod2Pi(bh - ah);
+  return f;
+}
+
+// The heading change of the clockwise sense, from the counter-clockwise one.
+SENSEPATH_LANES double Clockwise(double m) { return m > 0.0 ? kTwoPi - m : 0.0; }
+
+// The six words' normalised lengths (+infinity where a word does not exist), in mirror pairs:
+// {LSL, RSR}, {LSR, RSL}, {RLR, LRL}. The three pairs are independent, so that their square
+// roots and inverse tangents overlap.
+SENSEPATH_LANES void PairWordLengths(const PairFrame& f, V2& same, V2& mixed, V2& ccc) {
+  const V2 sg = {1.0, -1.0};
+  const V2 m = {f.m, Clockwise(f.m)};
+  const SameSideGeometry<V2> g = SameSide(f.v, sg, m);
+  same = SameSideLength(g, m);
+  mixed = MixedLength(f.v, sg, m);
+  // RLR joins the right circles (RSR's lane), LRL the left ones.
+  auto swap = [](V2 a) { return V2{a[1], a[0]}; };
+  ccc = CccLength(f.v, sg, swap(g.vx), swap(g.vy), swap(g.l), swap(g.l2), swap(m));
+}
+
+// The shortest normalised length of one pair.
+SENSEPATH_LANES double PairShortest(const PairFrame& f) {
+  V2 same, mixed, ccc;
+  PairWordLengths(f, same, mixed, ccc);
+  const V2 best = Min(Min(same, mixed), ccc);
+  return best[1] < best[0] ? best[1] : best[0];
+}
+
+// The shortest length from (ax, ay, ah) to (bx, by, bh): both headings' sine and cosine in one
+// vector.
+SENSEPATH_LANES double PairShortestLength(double ax, double ay, double ah, double bx, double by,
+                                          double bh, double rho) {
+  V2 s, c;
+  SinCos(V2{ah, bh}, s, c);
+  return rho * PairShortest(MakePairFrame(ax, ay, c[0], s[0], ah, bx, by, c[1], s[1], bh, rho));
 }
 
 }  // namespace

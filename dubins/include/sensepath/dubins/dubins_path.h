@@ -5,16 +5,18 @@
 //
 // Three entry points:
 //   * DubinsShortestLength(): the length only, the hot kernel of the constrained-end
-//     optimizers. No allocation; one sine/cosine pair per pose (its own 1-ulp polynomial, or
-//     none with a precomputed DubinsEndpoint); square roots for the two same-side CSC words
-//     (their turns sum to the heading change, or one more turn: an arc test decides); one
-//     (table-reduced, not libm) atan2 for the mixed CSC words, and only when cheap lower bounds
-//     say one can still win; one more for the CCC words, likewise (their turn count is again an
-//     arc test). Mirror words are computed in pairs, one per SIMD lane (src/lanes.h).
-//   * DubinsShortestLengths(): the same for many pairs at once, four per AVX2 vector on CPUs
-//     that have it, every word computed branch-free (about half the time per pair).
+//     optimizers. No allocation; one sine/cosine pair per pose (its own 1-ulp polynomial, both
+//     poses in one vector, or none with a precomputed DubinsEndpoint); a square root for the
+//     same-side CSC words (their turns sum to the heading change, or one more turn: an arc test
+//     decides); one (table-reduced, not libm) atan2 for the mixed CSC words and one for the CCC
+//     words (whose turn count is again an arc test). Mirror words are computed in pairs, one
+//     per SIMD lane (src/lanes.h), the three pairs independent of each other.
+//   * DubinsShortestLengths(): the same for many pairs at once, four per AVX2 vector.
 //   * DubinsShortest() / DubinsAllWords(): the words with their three segment lengths, for
 //     paths, `sensepath dubins --all` and the tests.
+// Both length calls run a build for AVX2 on x86-64 CPUs that have it and a portable build
+// elsewhere; all give the same lengths to the last bit (the same operations in the same
+// order). SENSEPATH_DUBINS_PORTABLE=1 in the environment selects the portable build.
 // Lengths are exact up to rounding, and exact at the edges of the words' existence, where
 // optimizers converge (zero-length turns and straights, tangent circles, coincident poses): each
 // boundary decision is taken with a tolerance at the level of the inputs' rounding and resolved
@@ -73,9 +75,9 @@ struct DubinsEndpoint {
 double DubinsShortestLength(const DubinsEndpoint& from, const DubinsEndpoint& to, double rho);
 double DubinsShortestLength(const Pose& from, const Pose& to, double rho);
 
-/// DubinsShortestLength of many pairs, out[i] for (from[i], to[i]): the same lengths up to
-/// rounding (1e-12 relative), several pairs per instruction on x86-64 CPUs with AVX2 and FMA,
-/// else one by one. The sizes must agree (std::invalid_argument).
+/// DubinsShortestLength of many pairs, out[i] for (from[i], to[i]): the same lengths to the
+/// last bit, four pairs per instruction on x86-64 CPUs with AVX2, else one by one. The sizes
+/// must agree (std::invalid_argument).
 void DubinsShortestLengths(std::span<const Pose> from, std::span<const Pose> to, double rho,
                            std::span<double> out);
 /// The same from one endpoint to many (a row of dubins-global's segment tables).

@@ -30,6 +30,12 @@ sensepath_add_test(dubins_test
           dubins/planners_test.cc
   LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
 target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_definitions(dubins_test PRIVATE SENSEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The kernels' tests once more on the portable build of the length kernel (the one CPUs without
+# AVX2 run), on any CPU.
+add_test(NAME DubinsKernels.PortableBuild
+  COMMAND dubins_test --gtest_filter=DubinsPath.*:DubinsBoundary.*)
+set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPATH_DUBINS_PORTABLE=1)
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test

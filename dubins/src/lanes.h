@@ -160,14 +160,15 @@ SENSEPATH_LANES V Mod2Pi(V a) {
 }
 
 // True (per lane) when direction v lies on the counter-clockwise arc from unit u to unit w whose
-// angle is m (in [0, 2*pi), or a little below 0). On the boundary (within `slack` of either
-// half-plane, in the unit of |v|) the answer is "inside", the shorter.
+// angle is m (in [0, 2*pi), or a little below 0). On the boundary (v within `slack` of the
+// sector, in the unit of |v|) the answer is "inside", the shorter.
 template <class V>
 SENSEPATH_LANES Mask<V> InCcwArc(V ux, V uy, V wx, V wy, V vx, V vy, V m, V slack) {
   const Mask<V> after_u = ux * vy - uy * vx >= -slack;
   const Mask<V> before_w = vx * wy - vy * wx >= -slack;
-  // An arc of at most pi: both half-planes, and not the opposite direction (m near 0).
-  const Mask<V> ahead = vx * (ux + wx) + vy * (uy + wy) >= -slack;
+  // An arc of at most pi: both half-planes, and not the opposite direction (m near 0); |u + w|
+  // is up to 2.
+  const Mask<V> ahead = vx * (ux + wx) + vy * (uy + wy) >= -2.0 * slack;
   const Mask<V> small = m <= kPi;
   return (small & after_u & before_w & ahead) | (~small & (after_u | before_w));
 }

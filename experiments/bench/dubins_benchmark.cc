@@ -1,4 +1,4 @@
-// Dubins benchmarks (issue 3), each measured side by side with its reference in one run:
+// Dubins benchmarks, each measured side by side with its reference in one run:
 //   1. shortest Dubins length on the same 1,000,000 random pose pairs: sensepath's
 //      DubinsShortestLength (one call per pair) and DubinsShortestLengths (all pairs in one
 //      call) against OMPL's DubinsStateSpace::distance; both ratios are printed;

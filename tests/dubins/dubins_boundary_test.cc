@@ -8,6 +8,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +112,76 @@ TEST(DubinsBoundary, NeverLongerThanAFlownWord) {
   for (const std::string& line : first) std::cout << "    " << line << "\n";
   EXPECT_EQ(pairs, 150000);
   EXPECT_EQ(total, 0);
+}
+
+// One leg of a published tour (tests/data/dtspn/legs.csv).
+struct Leg {
+  std::string instance;
+  Pose from, to;
+  double rho = 0.0, length = 0.0;
+};
+
+std::vector<Leg> ReadLegs(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<Leg> legs;
+  std::string line;
+  std::getline(in, line);  // instance,leg,x0,y0,heading0,x1,y1,heading1,turn_radius,leg_length
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<std::string> cells;
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (cells.size() != 10) throw std::runtime_error("bad row in " + path + ": " + line);
+    Leg leg;
+    leg.instance = cells[0] + " leg " + cells[1];
+    leg.from = {std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4])};
+    leg.to = {std::stod(cells[5]), std::stod(cells[6]), std::stod(cells[7])};
+    leg.rho = std::stod(cells[8]);
+    leg.length = std::stod(cells[9]);
+    legs.push_back(leg);
+  }
+  return legs;
+}
+
+// 409 legs of OptimalDTSPN's best tours (Vana, Deckerova, Faigl; tests/data/dtspn), many of them
+// straight or single arcs with a vanishing straight, the edges where optimizers converge. Each
+// published length agrees with sensepath's to 1e-4 relative (the published lengths carry a
+// tolerance of about 1e-5 rho), except on legs whose published configurations are a little off
+// the edge of a word, so that no path between them is as short as published: there OMPL's exact
+// formulas agree with sensepath's, and the published length is exactly one full turn shorter.
+// OMPL is the independent oracle on every leg.
+TEST(DubinsBoundary, AgreesWithOptimalDtspnTourLegs) {
+  const std::vector<Leg> legs = ReadLegs(std::string(SENSEPATH_TEST_DATA_DIR) + "/dtspn/legs.csv");
+  ASSERT_EQ(legs.size(), 409u);
+  int agree = 0, full_turn = 0;
+  for (const Leg& leg : legs) {
+    const double ours = DubinsShortestLength(leg.from, leg.to, leg.rho);
+    std::vector<double> batch(1);
+    DubinsShortestLengths(std::span(&leg.from, 1), std::span(&leg.to, 1), leg.rho, batch);
+    ASSERT_EQ(batch[0], ours) << leg.instance;
+    const DubinsPath best = DubinsShortest(leg.from, leg.to, leg.rho);
+    ASSERT_NEAR(best.length(), ours, 1e-9 * (ours + leg.rho)) << leg.instance;
+    auto space = std::make_shared<ompl::base::DubinsStateSpace>(leg.rho);
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space);
+    a->setXY(leg.from.x, leg.from.y);
+    a->setYaw(leg.from.heading);
+    b->setXY(leg.to.x, leg.to.y);
+    b->setYaw(leg.to.heading);
+    const double theirs = space->distance(a.get(), b.get());
+    ASSERT_NEAR(ours, theirs, 1e-9 * std::max(ours, leg.rho)) << leg.instance;
+    if (std::abs(ours - leg.length) <= 1e-4 * leg.length) {
+      ++agree;
+    } else {
+      ASSERT_NEAR((ours - leg.length) / leg.rho, kTwoPi, 1e-4) << leg.instance << ": " << ours << " vs " << leg.length;
+      ++full_turn;
+    }
+  }
+  std::cout << "[ dtspn    ] " << agree << " of " << legs.size()
+            << " published legs agree to 1e-4; " << full_turn
+            << " are one full turn shorter than any path between their configurations\n";
+  EXPECT_EQ(agree + full_turn, static_cast<int>(legs.size()));
+  EXPECT_EQ(full_turn, 29);
 }
 
 }  // namespace

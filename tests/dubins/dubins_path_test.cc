@@ -1,10 +1,16 @@
-// Dubins paths: OMPL as an oracle on random pairs, closed-form cases for every word, and the
-// degenerate cases of issue 3.
+// Dubins paths: OMPL as an oracle on random pairs and on pairs at the edges of the words'
+// existence, the many-pairs call against the one-pair call, closed-form cases for every word,
+// and degenerate cases.
 #include "sensepath/dubins/dubins_path.h"
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
@@ -13,6 +19,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "flown_words.h"
 #include "sensepath/core/angle.h"
 
 namespace sensepath::dubins {
@@ -96,6 +103,101 @@ TEST(DubinsPath, AgreesWithOmplOn100000RandomPairs) {
   EXPECT_GE(agree, 99000);
 }
 
+// OMPL's answer for one pair: its length and the pose its path reaches, flown here.
+struct OmplAnswer {
+  double length = std::nan("");  // NaN where OMPL aborts
+  Pose end;
+};
+
+// OMPL's answers for many pairs. Debian builds OMPL with assertions on, and it aborts on some
+// pairs at the edge of a word (its mod2pi snapping near a full turn trips its own checks), as
+// the degenerate pairs are: they are computed in a child process, restarted past each pair it
+// aborts on (that pair keeps NaN). The child writes its answers to a pipe, nothing to disk.
+std::vector<OmplAnswer> OmplAnswers(const std::vector<testing::FlownPair>& pairs) {
+  std::vector<OmplAnswer> answers(pairs.size());
+  size_t next = 0;
+  while (next < pairs.size()) {
+    int fd[2];
+    if (pipe(fd) != 0) throw std::runtime_error("pipe failed");
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      close(fd[0]);
+      const int null = open("/dev/null", O_WRONLY);  // OMPL's assertion message
+      dup2(null, 2);
+      for (size_t i = next; i < pairs.size(); ++i) {
+        const testing::FlownPair& f = pairs[i];
+        auto space = std::make_shared<ompl::base::DubinsStateSpace>(f.rho);
+        ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space);
+        a->setXY(f.from.x, f.from.y);
+        a->setYaw(f.from.heading);
+        b->setXY(f.to.x, f.to.y);
+        b->setYaw(f.to.heading);
+        const auto path = space->dubins(a.get(), b.get());
+        OmplAnswer answer;
+        answer.length = f.rho * path.length();
+        answer.end = f.from;
+        for (int k = 0; k < 3; ++k) {
+          const auto type = path.type_[k];
+          const char piece = type == ompl::base::DubinsStateSpace::DUBINS_LEFT    ? 'L'
+                             : type == ompl::base::DubinsStateSpace::DUBINS_RIGHT ? 'R'
+                                                                                  : 'S';
+          answer.end = testing::FlyPiece(answer.end, piece, path.length_[k], f.rho);
+        }
+        if (write(fd[1], &answer, sizeof answer) != sizeof answer) _exit(1);
+      }
+      _exit(0);
+    }
+    close(fd[1]);
+    OmplAnswer answer;
+    while (read(fd[0], &answer, sizeof answer) == sizeof answer) answers[next++] = answer;
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (next < pairs.size()) ++next;  // the child aborted on this pair
+  }
+  return answers;
+}
+
+// OMPL on 22,500 pairs at the edges of the words' existence: short words flown from seeded poses
+// (flown_words.h) at 15 turn radii from 1e-3 to 1e4. OMPL decides these edges with its own
+// tolerances (up to about 1e-6), so the two may differ where a pose is a little off an edge;
+// every difference is explained: where sensepath is the shorter its path reaches the goal, and
+// where OMPL is the shorter, its path does not reach the goal, and sensepath is no longer than
+// OMPL's path between the poses that path does join.
+TEST(DubinsPath, AgreesWithOmplAtTheEdgesOfTheWords) {
+  testing::FlownWords draw(1957);
+  std::vector<testing::FlownPair> pairs;
+  for (const double rho : testing::OracleRadii())
+    for (int k = 0; k < 1500; ++k) pairs.push_back(draw.Fly(draw.Start(rho), rho));
+  const std::vector<OmplAnswer> ompl = OmplAnswers(pairs);
+  int agree = 0, ours_shorter = 0, ompl_misses = 0, aborted = 0;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const testing::FlownPair& f = pairs[i];
+    if (std::isnan(ompl[i].length)) {
+      ++aborted;
+      continue;
+    }
+    const double ours = DubinsShortestLength(f.from, f.to, f.rho), theirs = ompl[i].length;
+    if (std::abs(ours - theirs) <= 1e-7 * f.rho) {
+      ++agree;
+    } else if (ours < theirs) {
+      const DubinsPath best = DubinsShortest(f.from, f.to, f.rho);
+      ASSERT_LT(EndError(best.ToPath(f.from), f.to), 1e-6) << i;
+      ++ours_shorter;
+    } else {
+      ASSERT_LE(DubinsShortestLength(f.from, ompl[i].end, f.rho), theirs + 1e-7 * f.rho) << i;
+      ++ompl_misses;
+    }
+  }
+  std::cout << "[ oracle   ] " << agree << " of " << pairs.size()
+            << " degenerate pairs agree with OMPL to 1e-7 rho; sensepath shorter on " << ours_shorter
+            << ", OMPL shorter with a path that misses the goal on " << ompl_misses
+            << "; OMPL aborts on " << aborted << "\n";
+  EXPECT_GE(agree, 22000);
+  EXPECT_LE(aborted, 30);
+}
+
 // Flies a word from known segment lengths, then asks the word's formula to recover them.
 TEST(DubinsPath, EveryWordRecoversItsOwnSegments) {
   std::mt19937_64 rng(7);
@@ -124,10 +226,12 @@ TEST(DubinsPath, EveryWordRecoversItsOwnSegments) {
 }
 
 TEST(DubinsPath, ManyPairsAtOnceAgreeWithOneByOne) {
-  // DubinsShortestLengths runs another kernel (four pairs per vector where the CPU has AVX2):
-  // the same lengths as DubinsShortestLength on random pairs, on the degenerate ones (the same
-  // pose, a goal on the start's circles, centres 4 rho apart, headings at +-pi and past 1e5
-  // rad), for every count (the tail past a multiple of four goes one by one).
+  // DubinsShortestLengths runs another kernel (four pairs per vector where the CPU has AVX2),
+  // built to do the same operations per word: the same lengths to the last bit as
+  // DubinsShortestLength, on random pairs, on pairs at the edges of the words (flown_words.h),
+  // on degenerate ones (the same pose, a goal on the start's circles, centres 4 rho apart,
+  // headings at +-pi and past 1e5 rad), for every count (the tail past a multiple of four goes
+  // one by one).
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> pos(-4 * kRho, 4 * kRho), ang(-kPi, kPi);
   std::vector<Pose> from, to;
@@ -147,13 +251,20 @@ TEST(DubinsPath, ManyPairsAtOnceAgreeWithOneByOne) {
   for (size_t n : {from.size(), size_t{0}, size_t{1}, size_t{3}, size_t{4}, size_t{7}}) {
     std::vector<double> out(n);
     DubinsShortestLengths(std::span(from).first(n), std::span(to).first(n), kRho, out);
-    for (size_t i = 0; i < n; ++i) {
-      const double one = DubinsShortestLength(from[i], to[i], kRho);
-      // A heading of 1e6 rad loses ~1e-10 rad to its reduction, rounded differently by each
-      // kernel (the vector one fuses multiply and add).
-      const bool huge = std::abs(from[i].heading) > 1e3 || std::abs(to[i].heading) > 1e3;
-      ASSERT_NEAR(out[i], one, 1e-12 * one + (huge ? 1e-6 : 1e-9)) << i;
+    for (size_t i = 0; i < n; ++i) ASSERT_EQ(out[i], DubinsShortestLength(from[i], to[i], kRho)) << i;
+  }
+  // At the edges of the words, at every turn radius of the flown-word oracle.
+  testing::FlownWords draw(4);
+  for (const double rho : testing::OracleRadii()) {
+    std::vector<Pose> a, b;
+    for (int k = 0; k < 2000; ++k) {
+      const testing::FlownPair f = draw.Fly(draw.Start(rho), rho);
+      a.push_back(f.from);
+      b.push_back(f.to);
     }
+    std::vector<double> out(a.size());
+    DubinsShortestLengths(a, b, rho, out);
+    for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(out[i], DubinsShortestLength(a[i], b[i], rho)) << rho << " " << i;
   }
   // From one endpoint to many: the rows of dubins-global's tables.
   const DubinsEndpoint start(from[0]);
@@ -161,11 +272,7 @@ TEST(DubinsPath, ManyPairsAtOnceAgreeWithOneByOne) {
   for (const Pose& p : to) ends.emplace_back(p);
   std::vector<double> row(ends.size());
   DubinsShortestLengths(start, ends, kRho, row);
-  for (size_t i = 0; i < ends.size(); ++i) {
-    const bool huge = std::abs(ends[i].heading) > 1e3;
-    ASSERT_NEAR(row[i], DubinsShortestLength(start, ends[i], kRho), 1e-12 * row[i] + (huge ? 1e-6 : 1e-9))
-        << i;
-  }
+  for (size_t i = 0; i < ends.size(); ++i) ASSERT_EQ(row[i], DubinsShortestLength(start, ends[i], kRho)) << i;
   std::vector<double> short_out(3);
   EXPECT_THROW(DubinsShortestLengths(std::span(from).first(4), std::span(to).first(4), kRho, short_out),
                std::invalid_argument);

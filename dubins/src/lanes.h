@@ -232,17 +232,18 @@ SENSEPATH_LANES V Atan2(V y, V x) {
 // ---- sin and cos ----
 
 // The polynomials of SinCos on [-pi/4, pi/4], for a double or a vector: Taylor terms to r^15
-// and r^16 (the first omitted, r^17/17! and r^18/18!, are below half an ulp).
+// and r^16 (the first omitted, r^17/17! and r^18/18!, are below half an ulp), the inner
+// polynomials in r^2 evaluated by Estrin's scheme (a short dependency chain: every length
+// waits on these).
 template <class T>
 SENSEPATH_LANES void SinCosPolynomials(T r, T& sr, T& cr) {
-  const T r2 = r * r;
-  sr = r + r * r2 *
-               (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-               r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0)))))));
-  cr = 1.0 - 0.5 * r2 +
-       r2 * r2 *
-           (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-           r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0)))))));
+  const T r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const T ps = ((-1.0 / 6 + r2 * (1.0 / 120)) + r4 * (-1.0 / 5040 + r2 * (1.0 / 362880))) +
+               r8 * ((-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)) + r4 * (-1.0 / 1307674368000.0));
+  const T pc = ((1.0 / 24 + r2 * (-1.0 / 720)) + r4 * (1.0 / 40320 + r2 * (-1.0 / 3628800))) +
+               r8 * ((1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0)) + r4 * (1.0 / 20922789888000.0));
+  sr = r + (r * r2) * ps;
+  cr = (1.0 - 0.5 * r2) + r4 * pc;
 }
 
 // Cody-Waite reduction by pi/2 in two parts: the first 33 bits of pi/2 times the quadrant are
@@ -252,7 +253,7 @@ constexpr double kPio2Hi = 1.57079632673412561417e+00;  // pi/2 to 33 bits
 constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
 constexpr double kRoundShift = 6755399441055744.0;      // 1.5 * 2^52
 
-// sin and cos per lane, within 1 ulp of libm for |x| < 1e5 and several times faster: the
+// sin and cos per lane, within 2 ulp of libm for |x| < 1e5 and several times faster: the
 // quadrant q is read from the low bits of the rounding sum, and picks and signs the two per
 // lane with no branch. Lanes past 1e5 rad (where the two-part reduction loses bits) take libm.
 template <class V>

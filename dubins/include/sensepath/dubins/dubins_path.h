@@ -5,8 +5,8 @@
 //
 // Three entry points:
 //   * DubinsShortestLength(): the length only, the hot kernel of the constrained-end
-//     optimizers. No allocation; one sine/cosine pair per pose (its own 1-ulp polynomial, both
-//     poses in one vector, or none with a precomputed DubinsEndpoint); a square root for the
+//     optimizers. No allocation; one sine/cosine pair per pose (its own polynomial, within 2
+//     ulp, both poses in one vector; none with a precomputed DubinsEndpoint); a square root for the
 //     same-side CSC words (their turns sum to the heading change, or one more turn: an arc test
 //     decides); one (table-reduced, not libm) atan2 for the mixed CSC words and one for the CCC
 //     words (whose turn count is again an arc test). Mirror words are computed in pairs, one

@@ -49,7 +49,8 @@ std::string Describe(const FlownPair& f) {
 
 // 150,000 flown words, 10,000 at each of 15 turn radii from 1e-3 to 1e4: every entry point's
 // shortest length is at most the flown length + 1e-7 rho, and DubinsShortest's segments have
-// that length and, flown, reach the goal.
+// that length and, flown, reach the goal: to 1e-6 (rho, rad), as a tangency of circles is known
+// only to the square root of its rounding (about 1e-13 rho^2 for these coordinates).
 TEST(DubinsBoundary, NeverLongerThanAFlownWord) {
   constexpr int kStarts = 2500, kWordsPerStart = 4;
   constexpr double kSlack = 1e-7;

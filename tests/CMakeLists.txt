@@ -31,10 +31,16 @@ sensepath_add_test(experiments_test
 find_package(ompl REQUIRED)
 list(GET OMPL_LIBRARIES 0 SENSEPATH_OMPL_LIBRARY)
 sensepath_add_test(dubins_test
-  SOURCES dubins/dubins_path_test.cc dubins/attack_heading_test.cc dubins/planners_test.cc
-          dubins/dtspn_tours_test.cc
+  SOURCES dubins/dubins_path_test.cc dubins/dubins_boundary_test.cc dubins/attack_heading_test.cc
+          dubins/planners_test.cc dubins/dtspn_tours_test.cc
   LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
 target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_definitions(dubins_test PRIVATE SENSEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The kernels' tests once more on the portable build of the length kernel (the one CPUs without
+# AVX2 run), on any CPU.
+add_test(NAME DubinsKernels.PortableBuild
+  COMMAND dubins_test --gtest_filter=DubinsPath.*:DubinsBoundary.*)
+set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPATH_DUBINS_PORTABLE=1)
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test

@@ -4,12 +4,12 @@ JOBS ?= 2
 BUILD := build
 SENSEPATH := $(BUILD)/bin/sensepath
 
-.PHONY: all build deps demo test test-asan bench figures paper clean
+.PHONY: all build deps demo test test-asan fuzz bench figures paper clean
 
 all: build
 
 deps:
-	@scripts/install-deps
+	@scripts/install-deps --slurm
 
 $(BUILD)/CMakeCache.txt:
 	cmake --preset release
@@ -30,6 +30,15 @@ test-asan: deps build-asan/CMakeCache.txt
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
+# Every reader's libFuzzer harness (tests/fuzz) for FUZZ_SECONDS each, with ASan and UBSan;
+# fails on any crash, leak, sanitizer report or hang. Installs clang's libFuzzer first.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@scripts/install-deps --fuzz
+	@test -f build-fuzz/CMakeCache.txt || cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS) --target fuzz_harnesses
+	scripts/run-fuzz build-fuzz $(FUZZ_SECONDS)
+
 # Every thesis figure (experiments/plots/make-figures) into build/figures; QUICK=1: the reduced
 # configs of experiments/configs/figures/quick into build/figures-quick, in under 3 minutes.
 figures: deps build
@@ -39,7 +48,7 @@ bench: deps build
 	@experiments/bench/run-all $(BUILD)
 
 clean:
-	rm -rf $(BUILD) build-asan build-debug demo.svg paper/generated
+	rm -rf $(BUILD) build-asan build-debug build-fuzz demo.svg paper/generated
 	cd paper && latexmk -C paper.tex 2>/dev/null || true
 
 # The paper (paper/paper.tex): the figure run, then its inputs (figures, captions, report tables,

@@ -44,7 +44,7 @@ set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPAT
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
-  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc
+  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc cli/new_user_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
 
@@ -54,7 +54,7 @@ sensepath_add_test(linkage_test
 
 # End-to-end tests of the experiment verbs and the quick figure pipeline.
 sensepath_add_test(experiments_cli_test
-  SOURCES experiments/experiment_cli_test.cc
+  SOURCES experiments/experiment_cli_test.cc experiments/faults_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(experiments_cli_test sensepath)
 
@@ -63,3 +63,19 @@ add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath)
 set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)
+
+# Every sensepath command of the README runs as written on experiments/examples/.
+add_test(NAME Readme.EveryCommandRunsAsWritten
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme/readme_commands_test.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/bin/sensepath ${CMAKE_BINARY_DIR}/readme-test)
+set_tests_properties(Readme.EveryCommandRunsAsWritten PROPERTIES TIMEOUT 600)
+
+# The README's Slurm recipe under a single-node Slurm the test starts itself (skipped, one
+# line, where Slurm cannot start; scripts/install-deps --slurm installs it).
+add_test(NAME Slurm.RecipeArrayPreemptResubmitMerge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/recipe_test.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/bin/sensepath ${CMAKE_BINARY_DIR}/slurm-test)
+set_tests_properties(Slurm.RecipeArrayPreemptResubmitMerge PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
+
+# The fuzz harnesses' corpora replayed (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

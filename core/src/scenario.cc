@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
 #include "sensepath/core/options.h"
 
@@ -84,6 +85,9 @@ void Scenario::Validate() const {
                      "(\"tour\": \"closed\") may leave vehicle.x, y and heading out");
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.heading))
     throw InputError(where + ": vehicle pose must be finite");
+  if (std::abs(start.heading) > kMaxAbsHeadingRad)
+    throw InputError(where + ": vehicle.heading must be within +-1e6 rad (a larger heading has no "
+                     "meaningful angle in floating point)");
   if (!std::isfinite(vehicle.turn_radius) || vehicle.turn_radius <= 0.0)
     throw InputError(where + ": vehicle.turn_radius must be positive");
   if (!std::isfinite(vehicle.speed) || vehicle.speed <= 0.0)

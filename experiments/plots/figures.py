@@ -1,9 +1,10 @@
-"""Every thesis figure of issue 6 item 6, drawn from the experiment databases.
+"""Every thesis figure of chapters 2-4 that sensepath reproduces, drawn from the experiment databases.
 
 Each figure function takes the loaded experiments and returns (matplotlib figure, caption).
 Statistics (means, sigma, the 99.7 % bound of thesis §4.1.2, paired differences, the §4.2.1
 fit) come from `sensepath report`, so they have one implementation (experiments/src/stats.cc);
-raw rows (paths, histograms, tree depths) are read from the SQLite databases directly.
+the runs themselves (paths, histograms, tree depths) come from `sensepath report --runs`, so the
+filter of superseded runs and the list of columns are report's too.
 A figure whose planners are not registered yet is still written, from whatever data exists,
 and its caption names the missing planners. Nothing is ever made up.
 """
@@ -13,7 +14,6 @@ import io
 import json
 import math
 import os
-import sqlite3
 import subprocess
 import tempfile
 
@@ -36,17 +36,11 @@ class Experiment:
             subprocess.run([sensepath, "experiment", config, "--dry-run", *extra_args], check=True,
                            capture_output=True, text=True).stdout)
         self.name = self.meta["name"]
-        con = sqlite3.connect(db)
-        con.row_factory = sqlite3.Row
-        rows = [dict(r) for r in con.execute("SELECT * FROM runs ORDER BY rowid")]
-        con.close()
-        # As `sensepath report` (experiments::LatestRuns): a run repeated under a new run key
-        # (other options, e.g. after an upgrade added one) counts once, the last stored.
-        last = {}
-        for i, r in enumerate(rows):
-            last[(r["label"], r["scenario_hash"], "%.12g" % r["step_rad"], r["seed"])] = i
-        self._rows = [r for i, r in enumerate(rows)
-                      if last[(r["label"], r["scenario_hash"], "%.12g" % r["step_rad"], r["seed"])] == i]
+        # The runs `sensepath report` counts (a run repeated under a new run key counts once,
+        # the latest), every column, as JSON Lines: report owns that filter and the columns.
+        text = subprocess.run([sensepath, "report", "--db", db, "--runs", "--format", "json"],
+                              check=True, capture_output=True, text=True).stdout
+        self._rows = [json.loads(line) for line in text.splitlines() if line.strip()]
         self._reports = {}
 
     # Labels in config order that have data; and those the config lists but could not run.
@@ -354,7 +348,7 @@ def fig4_3(exps):
     return fig, caption
 
 
-def series_vs_step(ax, exp, labels, metric, ylabel, bound=True, targets=None):
+def series_vs_step(ax, exp, labels, metric, ylabel, bound=True, targets=None, outside=False):
     stats = exp.stats(metric)
     drawn = []
     for i, label in enumerate(labels):
@@ -370,7 +364,9 @@ def series_vs_step(ax, exp, labels, metric, ylabel, bound=True, targets=None):
         drawn.append(label)
     ax.set_xlabel("step dpsi (rad)")
     ax.set_ylabel(ylabel)
-    if drawn:
+    if drawn and outside:  # below the axes, never over the curves
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    elif drawn:
         ax.legend(fontsize=7)
     else:
         no_data(ax, "No data for " + ", ".join(labels))
@@ -387,15 +383,16 @@ def fig4_6(exps):
     exp = exps["step-size"]
     wanted = ["lrta", "nilrta"]
     labels = tree_labels(exp, wanted)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    drawn = series_vs_step(axes[0], exp, labels, "length_rt", "path length (Rt)")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.0))
+    fig.suptitle("Fig. 4.6: path length vs step size")
+    drawn = series_vs_step(axes[0], exp, labels, "length_rt", "path length (Rt)", outside=True)
     axes[0].set_title("(a) mean path length")
     d = exp.paired("nilrta", "lrta")
     if d:
         d.sort(key=lambda r: r["step"])
         axes[1].plot([r["step"] for r in d], [r["mean"] for r in d], "o-", label="mean")
         axes[1].plot([r["step"] for r in d], [r["m3s"] for r in d], "--", label="mean + 3 sigma")
-        axes[1].legend(fontsize=8)
+        axes[1].legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
         axes[1].set_xlabel("step dpsi (rad)")
         axes[1].set_ylabel("NILRTA* - LRTA* length (Rt)")
     else:
@@ -406,6 +403,7 @@ def fig4_6(exps):
                "difference NILRTA* - LRTA* (thesis: mean rises 1.12 Rt over 0.177-0.706 rad, "
                "0.353 Rt over 0.177-0.412 rad)." + missing_note(exp.missing(wanted)) + " "
                + exp.describe(labels=drawn, rows=[r for l in drawn for r in exp.rows(label=l)]))
+    fig.tight_layout()
     return fig, caption
 
 
@@ -562,8 +560,8 @@ def fig4_12(exps):
     stats = {s["label"]: s for s in exp.stats("wall_s")}
     numbers = "; ".join(f"{l} mean {stats[l]['mean']:.4g} s, bound {stats[l]['bound']:.4g} s"
                         for l in drawn)
-    caption = ("Thesis Fig. 4.12: mean running time and 99.7 % bound of the six planners at "
-               f"0.177 rad ({numbers}; thesis: potential fields < 1 ms, LRTA* 17.5 s, NILRTA* "
+    caption = (f"Thesis Fig. 4.12: mean running time and 99.7 % bound of the {len(drawn)} "
+               f"planners drawn at 0.177 rad ({numbers}; thesis: potential fields < 1 ms, LRTA* 17.5 s, NILRTA* "
                "0.39 s with bound 1.6 s)." + missing_note(exp.missing(SIX)) + " " + exp.describe())
     return fig, caption
 
@@ -575,8 +573,8 @@ def fig4_13(exps):
     ax.set_title("Fig. 4.13: path length, step 0.177 rad")
     stats = {s["label"]: s for s in exp.stats("length_rt")}
     numbers = "; ".join(f"{l} mean {stats[l]['mean']:.3f} Rt" for l in drawn)
-    caption = ("Thesis Fig. 4.13: mean path length and 99.7 % bound of the six planners at "
-               f"0.177 rad ({numbers}; thesis: LRTA* 4.53, NILRTA* 4.66, potential-single 6.67, "
+    caption = (f"Thesis Fig. 4.13: mean path length and 99.7 % bound of the {len(drawn)} "
+               f"planners drawn at 0.177 rad ({numbers}; thesis: LRTA* 4.53, NILRTA* 4.66, potential-single 6.67, "
                "branch-single 5.34, branch-multi 5.00 Rt)." + missing_note(exp.missing(SIX))
                + " " + exp.describe())
     return fig, caption
@@ -585,20 +583,24 @@ def fig4_13(exps):
 def vs_targets(ax, exp, metric, ylabel, log=False):
     stats = exp.stats(metric)
     drawn = []
+    # Each planner its own colour and marker; its bound the same colour, thin and dotted.
+    markers = "osv^DPX*"
     for i, label in enumerate(exp.labels()):
         s = sorted([r for r in stats if r["label"] == label], key=lambda r: r["targets"])
         if not s:
             continue
         x = [r["targets"] for r in s]
-        ax.plot(x, [r["mean"] for r in s], "o-", color=f"C{i}", label=f"{label} mean")
-        ax.plot(x, [r["bound"] for r in s], "--", color=f"C{i}", lw=0.8)
+        ax.plot(x, [r["mean"] for r in s], "-", marker=markers[i % len(markers)], color=f"C{i % 10}",
+                label=f"{label} mean")
+        ax.plot(x, [r["bound"] for r in s], ":", marker=markers[i % len(markers)], ms=3,
+                color=f"C{i % 10}", lw=0.9, alpha=0.7)
         drawn.append(label)
     ax.set_xlabel("number of targets")
     ax.set_ylabel(ylabel)
     if drawn:
         if log:
             set_log_if_positive(ax)
-        ax.legend(fontsize=7, title="dashed: 99.7 % bound", title_fontsize=7)
+        ax.legend(fontsize=7, title="dotted: 99.7 % bound", title_fontsize=7)
     else:
         no_data(ax, "No data.")
     return drawn
@@ -609,7 +611,7 @@ def fig4_14(exps):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     vs_targets(ax, exp, "wall_s", "running time (s)", log=True)
     ax.set_title("Fig. 4.14: running time vs number of targets, step 0.235 rad")
-    caption = ("Thesis Fig. 4.14: mean running time (solid) and 99.7 % bound (dashed) vs number "
+    caption = ("Thesis Fig. 4.14: mean running time (solid) and 99.7 % bound (dotted) vs number "
                "of targets, 1-8, at 0.235 rad (thesis: LRTA* bound ~15 s and NILRTA* ~1.75 s at "
                "8 targets)." + missing_note(exp.missing(SIX)) + " " + exp.describe())
     return fig, caption
@@ -618,10 +620,11 @@ def fig4_14(exps):
 def fig4_15(exps):
     exp = exps["target-count"]
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    vs_targets(ax, exp, "length_rt", "path length (Rt)")
+    drawn = vs_targets(ax, exp, "length_rt", "path length (Rt)")
     ax.set_title("Fig. 4.15: path length vs number of targets, step 0.235 rad")
-    caption = ("Thesis Fig. 4.15: mean path length (solid) and 99.7 % bound (dashed) vs number "
-               "of targets, 1-8, at 0.235 rad." + missing_note(exp.missing(SIX)) + " "
+    caption = (f"Thesis Fig. 4.15: mean path length (solid) and 99.7 % bound (dotted) of the "
+               f"{len(drawn)} planners drawn ({fmt_list(drawn)}), each its own colour and marker, "
+               "vs number of targets, 1-8, at 0.235 rad." + missing_note(exp.missing(SIX)) + " "
                + exp.describe())
     return fig, caption
 
@@ -667,17 +670,15 @@ def validation_figure(exps, number, source, title):
     draw_scenario(ax, scenario)
     ax.legend(fontsize=8)
     summary = ""
-    if "lrta" in by_label and "dubins-global" in by_label:
-        common = sorted(set(by_label["lrta"]) & set(by_label["dubins-global"]))
-        d = [by_label["lrta"][h]["length_rt"] - by_label["dubins-global"][h]["length_rt"]
-             for h in common]
-        pct = [100 * (1 - by_label["lrta"][h]["length"] / by_label["dubins-global"][h]["length"])
-               for h in common if by_label["dubins-global"][h]["length"] > 0]
-        shorter = np.mean(pct) if pct else float("nan")
-        summary = (f" Over {len(common)} scenarios, LRTA* minus global search: mean "
-                   f"{np.mean(d):.3f} Rt (sigma {np.std(d, ddof=1) if len(d) > 1 else 0:.3f}); "
-                   f"LRTA* is {abs(shorter):.1f} % {'shorter' if shorter >= 0 else 'longer'} "
-                   "on average.")
+    paired = exp.paired("lrta", "dubins-global")  # `sensepath report --paired`
+    means = {s["label"]: s["mean"] for s in exp.stats("length_rt")}
+    if paired and means.get("dubins-global", 0) > 0:
+        d = paired[0]
+        shorter = 100 * (1 - means["lrta"] / means["dubins-global"])
+        summary = (f" Over {d['n']} scenarios, LRTA* minus global search: mean "
+                   f"{d['mean']:.3f} Rt (sigma {d['std']:.3f}); LRTA*'s mean length is "
+                   f"{abs(shorter):.1f} % {'below' if shorter >= 0 else 'above'} the global "
+                   "search's.")
     ax.set_title(f"Fig. {number}: {source} sensor")
     caption = (f"Thesis Fig. {number}: {title}.{summary}" + missing_note(exp.missing(wanted)) + " "
                + exp.describe(rows=rows))
@@ -783,7 +784,8 @@ def fig2_9(exps):
                 tvs.append(rough["tv"])
                 if param == "linkage" and k == 0:
                     ax = axes[1 if close else 0]
-                    z = np.array([float(r["length"]) / 1700.0 for r in rows]).reshape(points, points)
+                    rt = sc["vehicle"].get("turn_radius", 1700.0)
+                    z = np.array([float(r["length"]) / rt for r in rows]).reshape(points, points)
                     im = ax.imshow(z, origin="lower", extent=[0, 360, 0, 360], aspect="auto",
                                    cmap="viridis")
                     fig.colorbar(im, ax=ax, label="path length (Rt)")
@@ -795,7 +797,11 @@ def fig2_9(exps):
     ax = axes[2]
     labels = ["dubins far", "dubins close", "linkage far", "linkage close"]
     keys = [(False, "dubins"), (True, "dubins"), (False, "linkage"), (True, "linkage")]
-    ax.bar(labels, [stats[k][0] for k in keys], color=["#9ecae1", "#3182bd", "#fdae6b", "#e6550d"])
+    bars = ax.bar(labels, [stats[k][0] for k in keys],
+                  color=["#9ecae1", "#3182bd", "#fdae6b", "#e6550d"])
+    # The value on every bar, so a bar of height zero reads as zero, not as missing.
+    ax.bar_label(bars, fmt="%.2f", fontsize=8)
+    ax.margins(y=0.15)
     ax.set_ylabel("mean jumps per grid line")
     ax.set_title(f"(c) roughness over {count} seeded pairs each")
     ax.tick_params(axis="x", labelsize=8)

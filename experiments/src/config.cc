@@ -11,6 +11,7 @@
 
 #include "sensepath/core/error.h"
 #include "sensepath/experiments/generate.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::experiments {
 
@@ -18,14 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string ReadFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path)) throw InputError(what + ": cannot read file '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 json YamlToJson(const YAML::Node& node) {
   switch (node.Type()) {
@@ -148,6 +141,7 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
       turn_radius = Number(src["turn_radius"], where + "turn_radius");
       if (turn_radius <= 0.0) throw InputError(where + "turn_radius: must be positive");
     }
+    RequireReadableFile(p.string(), where + "file");
     try {
       out = ReadScenarios(p.string(), format, turn_radius);
     } catch (const InputError& e) {
@@ -162,7 +156,9 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
     CheckKeys(g, gw, {"targets", "count", "seed", "world_rt", "vehicle", "sensor"});
     GenerateOptions o;
     const int64_t count = Integer(Need(g, "count", gw), gw + "count");
-    if (count < 1) throw InputError(gw + "count: must be positive");
+    // Every scenario of a config is held at once: a million is far beyond a thesis-sized set
+    // (2,000), and larger sets are split into several configs.
+    if (count < 1 || count > 1000000) throw InputError(gw + "count: must be in 1..1000000");
     o.count = static_cast<int>(count);
     if (g.contains("seed")) {
       const int64_t seed = Integer(g["seed"], gw + "seed");
@@ -171,7 +167,8 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
     }
     if (g.contains("world_rt")) {
       o.world_rt = Number(g["world_rt"], gw + "world_rt");
-      if (!(o.world_rt > 0)) throw InputError(gw + "world_rt: must be positive");
+      if (!(o.world_rt > 0 && o.world_rt <= kMaxWorldRt))
+        throw InputError(gw + "world_rt: must be in (0, 1e6]");
     }
     ReadVehicleAndSensor(g, gw, o);
     for (const json& t : List(Need(g, "targets", gw), gw + "targets")) {
@@ -201,7 +198,10 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
 }  // namespace
 
 nlohmann::json ReadYamlOrJson(const std::string& path) {
-  const std::string text = ReadFile(path, "config");
+  return ParseYamlOrJson(ReadTextFile(path, "config"), path);
+}
+
+nlohmann::json ParseYamlOrJson(const std::string& text, const std::string& path) {
   const size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
     try {
@@ -332,7 +332,7 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
   }
   if (j.contains("memory_limit_mb")) {
     c.memory_limit_mb = Number(j["memory_limit_mb"], "memory_limit_mb");
-    if (c.memory_limit_mb < 0) throw InputError("memory_limit_mb: must be non-negative (0 = none)");
+    if (c.memory_limit_mb < 0) throw InputError("memory_limit_mb: must be non-negative (0 = the default: 60 % of physical memory, shared among --jobs)");
   }
   return c;
 }

@@ -1,5 +1,6 @@
 #include "sensepath/experiments/generate.h"
 
+#include <cmath>
 #include <random>
 
 #include "sensepath/core/angle.h"
@@ -14,13 +15,15 @@ double Unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x
 
 Scenario GenerateScenario(const GenerateOptions& o, int index) {
   if (o.targets < 1 || o.targets > 64) throw InputError("--targets must be in 1..64");
-  if (!(o.world_rt > 0)) throw InputError("world size must be positive");
+  if (!(o.world_rt > 0 && o.world_rt <= kMaxWorldRt))
+    throw InputError("world size must be in (0, 1e6] turning radii");
   // One generator per scenario, seeded from (seed, index) by SplitMix64-style mixing.
   uint64_t z = o.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(index) + 1;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   std::mt19937_64 rng(z ^ (z >> 31));
   const double side = o.world_rt * o.vehicle.turn_radius;
+  if (!std::isfinite(side)) throw InputError("world size times the turn radius is not finite");
   Scenario s;
   s.id = std::to_string(index);
   s.vehicle = o.vehicle;

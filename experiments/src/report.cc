@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <nlohmann/json.hpp>
 #include <tuple>
+#include <type_traits>
 
 #include "sensepath/core/error.h"
 
@@ -48,6 +50,37 @@ std::string LatexField(const std::string& s) {
 long long StepKey(double step) { return std::llround(step * 1e9); }
 
 }  // namespace
+
+std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format) {
+  if (format != "csv" && format != "json")
+    throw InputError("--format: expected csv or json with --runs, got '" + format + "'");
+  std::ostringstream out;
+  if (format == "csv") {
+    Table t;
+    ForEachColumn(rows.empty() ? RunRow{} : rows.front(),
+                  [&](const char* name, const auto&) { t.header.push_back(name); });
+    for (const RunRow& r : rows) {
+      t.rows.emplace_back();
+      ForEachColumn(r, [&](const char*, const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) t.rows.back().push_back(v);
+        else if constexpr (std::is_floating_point_v<T>) t.rows.back().push_back(nlohmann::json(v).dump());
+        else t.rows.back().push_back(std::to_string(static_cast<int64_t>(v)));
+      });
+    }
+    return RenderTable(t, "csv");
+  }
+  for (const RunRow& r : rows) {
+    nlohmann::json j = nlohmann::json::object();
+    ForEachColumn(r, [&](const char* name, const auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, bool>) j[name] = v ? 1 : 0;
+      else j[name] = v;
+    });
+    out << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  }
+  return out.str();
+}
 
 std::string RenderTable(const Table& t, const std::string& format) {
   std::ostringstream out;

@@ -3,9 +3,12 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
-#include <cstdio>
+#include <type_traits>
 
 #include "sensepath/core/error.h"
 #include "sensepath_version.h"
@@ -14,32 +17,31 @@ namespace sensepath::experiments {
 
 namespace {
 
-constexpr const char* kRunsSchema = R"(
-CREATE TABLE IF NOT EXISTS runs (
-  run_key TEXT NOT NULL UNIQUE,
-  experiment TEXT, scenario_id TEXT, scenario_hash TEXT, scenario_json TEXT,
-  planner TEXT, label TEXT, options TEXT, all_options TEXT, step_rad REAL, targets INTEGER, seed INTEGER,
-  time_limit_s REAL, node_limit INTEGER,
-  status TEXT, message TEXT, senses_all INTEGER, length REAL, length_rt REAL,
-  wall_s REAL, time_to_best_s REAL, nodes_expanded INTEGER, peak_nodes INTEGER,
-  evaluations INTEGER, iterations INTEGER, path_json TEXT,
-  code_version TEXT, hostname TEXT, cpu TEXT, finished_at TEXT);
-CREATE INDEX IF NOT EXISTS runs_group ON runs(label, step_rad, targets);
-)";
+template <class T>
+constexpr const char* SqlType() {
+  if constexpr (std::is_same_v<T, std::string>) return "TEXT";
+  else if constexpr (std::is_floating_point_v<T>) return "REAL";
+  else return "INTEGER";
+}
 
-constexpr const char* kColumns =
-    "run_key, experiment, scenario_id, scenario_hash, scenario_json, planner, label, options, "
-    "all_options, "
-    "step_rad, targets, seed, time_limit_s, node_limit, status, message, senses_all, length, "
-    "length_rt, wall_s, time_to_best_s, nodes_expanded, peak_nodes, evaluations, iterations, "
-    "path_json, code_version, hostname, cpu, finished_at";
-constexpr int kColumnCount = 30;
+// "CREATE TABLE runs (...)" from the one column list.
+std::string Schema() {
+  RunRow r;
+  std::string sql = "CREATE TABLE IF NOT EXISTS runs (";
+  bool first = true;
+  ForEachColumn(r, [&](const char* name, auto& field) {
+    sql += std::string(first ? "" : ", ") + name + " " + SqlType<std::decay_t<decltype(field)>>();
+    if (first) sql += " NOT NULL UNIQUE";
+    first = false;
+  });
+  return sql + "); CREATE INDEX IF NOT EXISTS runs_group ON runs(label, step_rad, targets);";
+}
 
 class Statement {
  public:
-  Statement(sqlite3* db, const std::string& sql) {
+  Statement(sqlite3* db, const std::string& sql, const std::string& where) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK)
-      throw InputError(std::string("results database: ") + sqlite3_errmsg(db));
+      throw InputError(where + ": " + sqlite3_errmsg(db));
   }
   ~Statement() { sqlite3_finalize(stmt_); }
   sqlite3_stmt* get() { return stmt_; }
@@ -53,161 +55,201 @@ std::string Text(sqlite3_stmt* s, int i) {
   return t ? reinterpret_cast<const char*>(t) : "";
 }
 
+// SQLite's words for the last error, with the system's when a write or read failed ("disk I/O
+// error (File too large)").
+std::string ErrorText(sqlite3* db) {
+  std::string msg = sqlite3_errmsg(db);
+  const int code = sqlite3_errcode(db);
+  if ((code == SQLITE_IOERR || code == SQLITE_FULL || code == SQLITE_CANTOPEN) &&
+      sqlite3_system_errno(db) != 0)
+    msg += std::string(" (") + std::strerror(sqlite3_system_errno(db)) + ")";
+  return msg;
+}
+
+// Steps through a statement's rows; throws with SQLite's words on anything but a row or done
+// (a corrupt page met while reading, a full disk while writing).
+bool Step(sqlite3* db, sqlite3_stmt* st, const std::string& where) {
+  const int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  throw InputError(where + ": " + ErrorText(db));
+}
+
 }  // namespace
 
-ResultsDb::ResultsDb(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                      nullptr) != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+ResultsDb::ResultsDb(const std::string& path, Mode mode, const std::string& flag)
+    : path_(flag + ": '" + path + "'") {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path_ + " is a directory");
+  if (mode == Mode::kReadOnly && !fs::is_regular_file(path, ec))
+    throw InputError(path_ + ": no such results database");
+  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
+                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? ErrorText(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError("--db: cannot open results database '" + path + "': " + msg);
+    throw InputError(path_ + ": cannot open: " + msg);
   }
-  sqlite3_busy_timeout(db_, 10000);
+  sqlite3_busy_timeout(db_, 30000);
   try {
-    // WAL + synchronous=NORMAL: a commit survives the process being killed (not a power cut).
-    Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-    Exec(kRunsSchema);
-    AddMissingColumns();
-  } catch (const InputError& e) {
+    Check(mode);
+  } catch (const InputError&) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError("--db: '" + path + "' is not a usable results database: " + e.what());
+    throw;
   }
 }
 
 ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 
-// A database written by an older sensepath lacks the newer columns: add them (empty), so old
-// results stay usable and can be merged with new ones.
-void ResultsDb::AddMissingColumns() {
-  std::set<std::string> have;
+// Everything is read and checked before anything is written.
+void ResultsDb::Check(Mode mode) {
+  if (mode == Mode::kReadWrite && sqlite3_db_readonly(db_, "main") == 1)
+    throw InputError(path_ + " is read-only");
   {
-    Statement s(db_, "PRAGMA table_info(runs)");
-    while (sqlite3_step(s.get()) == SQLITE_ROW) have.insert(Text(s.get(), 1));
+    Statement s(db_, "PRAGMA integrity_check(1)", path_);
+    if (Step(db_, s.get(), path_) && Text(s.get(), 0) != "ok") {
+      std::string detail = Text(s.get(), 0);
+      for (char& c : detail) c = c == '\n' ? ' ' : c;
+      throw InputError(path_ + ": " + sqlite3_errstr(SQLITE_CORRUPT) + " (" + detail + ")");
+    }
   }
-  std::string columns = kColumns;
-  size_t start = 0;
-  while (start < columns.size()) {
-    size_t end = columns.find(',', start);
-    if (end == std::string::npos) end = columns.size();
-    std::string name = columns.substr(start, end - start);
-    name.erase(0, name.find_first_not_of(' '));
-    if (!name.empty() && !have.count(name)) Exec("ALTER TABLE runs ADD COLUMN " + name);
-    start = end + 1;
+  int version = 0;
+  {
+    Statement s(db_, "PRAGMA user_version", path_);
+    if (Step(db_, s.get(), path_)) version = sqlite3_column_int(s.get(), 0);
+  }
+  if (version > kResultsSchemaVersion)
+    throw InputError(path_ + ": written by a newer sensepath (schema version " +
+                     std::to_string(version) + "; this one reads up to " +
+                     std::to_string(kResultsSchemaVersion) + ")");
+  int tables = 0, runs = 0;
+  {
+    Statement s(db_, "SELECT name FROM sqlite_master WHERE type = 'table'", path_);
+    while (Step(db_, s.get(), path_)) {
+      ++tables;
+      runs += Text(s.get(), 0) == "runs";
+    }
+  }
+  if (!runs && (mode == Mode::kReadOnly || tables > 0))
+    throw InputError(path_ + ": not a results database (no table 'runs')");
+  if (mode == Mode::kReadOnly) return;
+  // WAL + synchronous=NORMAL: a commit survives the process being killed (not a power cut).
+  Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  Exec("BEGIN IMMEDIATE;");
+  try {
+    Exec(Schema());
+    // A database written by an older sensepath lacks the newer columns: add them (empty), so
+    // old results stay usable and can be merged with new ones.
+    std::set<std::string> have;
+    {
+      Statement s(db_, "PRAGMA table_info(runs)", path_);
+      while (Step(db_, s.get(), path_)) have.insert(Text(s.get(), 1));
+    }
+    RunRow r;
+    ForEachColumn(r, [&](const char* name, auto& field) {
+      if (!have.count(name))
+        Exec(std::string("ALTER TABLE runs ADD COLUMN ") + name + " " +
+             SqlType<std::decay_t<decltype(field)>>());
+    });
+    if (version < kResultsSchemaVersion)
+      Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
+    Exec("COMMIT;");
+  } catch (const InputError&) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
   }
 }
 
 void ResultsDb::Exec(const std::string& sql) const {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : "unknown error";
+    const std::string msg = ErrorText(db_);
     sqlite3_free(err);
-    throw InputError("results database '" + path_ + "': " + msg);
+    throw InputError(path_ + ": " + msg);
   }
 }
 
 std::set<std::string> ResultsDb::Keys() const {
-  Statement s(db_, "SELECT run_key FROM runs");
+  Statement s(db_, "SELECT run_key FROM runs", path_);
   std::set<std::string> keys;
-  while (sqlite3_step(s.get()) == SQLITE_ROW) keys.insert(Text(s.get(), 0));
+  while (Step(db_, s.get(), path_)) keys.insert(Text(s.get(), 0));
   return keys;
 }
 
 int64_t ResultsDb::Count() const {
-  Statement s(db_, "SELECT count(*) FROM runs");
-  return sqlite3_step(s.get()) == SQLITE_ROW ? sqlite3_column_int64(s.get(), 0) : 0;
+  Statement s(db_, "SELECT count(*) FROM runs", path_);
+  return Step(db_, s.get(), path_) ? sqlite3_column_int64(s.get(), 0) : 0;
 }
 
-bool ResultsDb::Insert(const RunRow& r) {
-  std::string sql = std::string("INSERT OR IGNORE INTO runs (") + kColumns + ") VALUES (";
-  for (int i = 0; i < kColumnCount; ++i) sql += i ? ",?" : "?";
-  sql += ")";
-  Statement s(db_, sql);
+bool ResultsDb::Insert(const RunRow& row) {
+  std::string names, marks;
+  ForEachColumn(row, [&](const char* name, const auto&) {
+    names += std::string(names.empty() ? "" : ", ") + name;
+    marks += marks.empty() ? "?" : ",?";
+  });
+  Statement s(db_, "INSERT OR IGNORE INTO runs (" + names + ") VALUES (" + marks + ")", path_);
   sqlite3_stmt* st = s.get();
   int i = 0;
-  auto text = [&](const std::string& v) { sqlite3_bind_text(st, ++i, v.c_str(), -1, SQLITE_TRANSIENT); };
-  auto real = [&](double v) { sqlite3_bind_double(st, ++i, v); };
-  auto integer = [&](int64_t v) { sqlite3_bind_int64(st, ++i, v); };
-  text(r.run_key); text(r.experiment); text(r.scenario_id); text(r.scenario_hash);
-  text(r.scenario_json); text(r.planner); text(r.label); text(r.options); text(r.all_options);
-  real(r.step_rad); integer(r.targets); integer(r.seed); real(r.time_limit_s);
-  integer(r.node_limit); text(r.status); text(r.message); integer(r.senses_all ? 1 : 0);
-  real(r.length); real(r.length_rt); real(r.wall_s); real(r.time_to_best_s);
-  integer(r.nodes_expanded); integer(r.peak_nodes); integer(r.evaluations);
-  integer(r.iterations); text(r.path_json); text(r.code_version); text(r.hostname);
-  text(r.cpu); text(r.finished_at);
+  ForEachColumn(row, [&](const char*, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, std::string>)
+      sqlite3_bind_text(st, ++i, v.c_str(), -1, SQLITE_TRANSIENT);
+    else if constexpr (std::is_floating_point_v<T>) sqlite3_bind_double(st, ++i, v);
+    else sqlite3_bind_int64(st, ++i, static_cast<int64_t>(v));
+  });
   // A single statement in autocommit mode is its own transaction.
-  if (sqlite3_step(st) != SQLITE_DONE)
-    throw InputError("results database '" + path_ + "': " + sqlite3_errmsg(db_));
+  Step(db_, st, path_);
   return sqlite3_changes(db_) > 0;
 }
 
 std::vector<RunRow> ResultsDb::Rows() const {
-  Statement s(db_, std::string("SELECT ") + kColumns + " FROM runs ORDER BY rowid");
+  // Only the columns this file has (a database of an older sensepath opened read-only lacks
+  // the newer ones: they read as empty).
+  std::map<std::string, int> index;
+  std::string names;
+  {
+    Statement s(db_, "PRAGMA table_info(runs)", path_);
+    std::set<std::string> have;
+    while (Step(db_, s.get(), path_)) have.insert(Text(s.get(), 1));
+    RunRow r;
+    ForEachColumn(r, [&](const char* name, const auto&) {
+      if (!have.count(name)) return;
+      index[name] = static_cast<int>(index.size());
+      names += std::string(names.empty() ? "" : ", ") + name;
+    });
+  }
+  Statement s(db_, "SELECT " + names + " FROM runs ORDER BY rowid", path_);
   std::vector<RunRow> rows;
   sqlite3_stmt* st = s.get();
-  while (sqlite3_step(st) == SQLITE_ROW) {
+  while (Step(db_, st, path_)) {
     RunRow r;
-    int i = 0;
-    auto text = [&](std::string& v) { v = Text(st, i++); };
-    auto real = [&](double& v) { v = sqlite3_column_double(st, i++); };
-    auto integer = [&](int64_t& v) { v = sqlite3_column_int64(st, i++); };
-    int64_t targets = 0, senses = 0;
-    text(r.run_key); text(r.experiment); text(r.scenario_id); text(r.scenario_hash);
-    text(r.scenario_json); text(r.planner); text(r.label); text(r.options); text(r.all_options);
-    real(r.step_rad); integer(targets); integer(r.seed); real(r.time_limit_s);
-    integer(r.node_limit); text(r.status); text(r.message); integer(senses);
-    real(r.length); real(r.length_rt); real(r.wall_s); real(r.time_to_best_s);
-    integer(r.nodes_expanded); integer(r.peak_nodes); integer(r.evaluations);
-    integer(r.iterations); text(r.path_json); text(r.code_version); text(r.hostname);
-    text(r.cpu); text(r.finished_at);
-    r.targets = static_cast<int>(targets);
-    r.senses_all = senses != 0;
+    ForEachColumn(r, [&](const char* name, auto& v) {
+      const auto it = index.find(name);
+      if (it == index.end()) return;
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::string>) v = Text(st, it->second);
+      else if constexpr (std::is_floating_point_v<T>) v = sqlite3_column_double(st, it->second);
+      else v = static_cast<T>(sqlite3_column_int64(st, it->second));
+    });
     rows.push_back(std::move(r));
   }
   return rows;
 }
 
 int64_t ResultsDb::MergeFrom(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError("merge: cannot read database '" + path + "'");
-  }
+  const std::vector<RunRow> rows = ResultsDb(path, Mode::kReadOnly, "merge").Rows();
   const int64_t before = Count();
-  sqlite3_stmt* attach = nullptr;
-  sqlite3_prepare_v2(db_, "ATTACH DATABASE ? AS src", -1, &attach, nullptr);
-  sqlite3_bind_text(attach, 1, path.c_str(), -1, SQLITE_TRANSIENT);
-  const int rc = sqlite3_step(attach);
-  sqlite3_finalize(attach);
-  if (rc != SQLITE_DONE)
-    throw InputError("merge: cannot open database '" + path + "': " + sqlite3_errmsg(db_));
+  Exec("BEGIN IMMEDIATE;");
   try {
-    // The columns both have (a database of an older sensepath may lack newer ones).
-    std::set<std::string> theirs;
-    {
-      Statement s(db_, "PRAGMA src.table_info(runs)");
-      while (sqlite3_step(s.get()) == SQLITE_ROW) theirs.insert(Text(s.get(), 1));
-    }
-    if (!theirs.count("run_key")) throw InputError("no table 'runs' with a run_key column");
-    std::string common;
-    const std::string all = kColumns;
-    for (size_t start = 0; start < all.size();) {
-      size_t end = all.find(',', start);
-      if (end == std::string::npos) end = all.size();
-      std::string name = all.substr(start, end - start);
-      name.erase(0, name.find_first_not_of(' '));
-      if (theirs.count(name)) common += (common.empty() ? "" : ", ") + name;
-      start = end + 1;
-    }
-    Exec("BEGIN; INSERT OR IGNORE INTO main.runs (" + common + ") SELECT " + common +
-         " FROM src.runs ORDER BY rowid; COMMIT;");
-  } catch (const InputError& e) {
+    for (const RunRow& r : rows) Insert(r);
+    Exec("COMMIT;");
+  } catch (const InputError&) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    sqlite3_exec(db_, "DETACH DATABASE src", nullptr, nullptr, nullptr);
-    throw InputError("merge: '" + path + "' is not a results database: " + e.what());
+    throw;
   }
-  Exec("DETACH DATABASE src");
   return Count() - before;
 }
 

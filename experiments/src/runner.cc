@@ -52,7 +52,13 @@ std::string RunKey(const std::string& scenario_hash, const std::string& planner,
                  "|" + std::to_string(node_limit) + "|" + Num(memory_limit_mb));
 }
 
-std::vector<RunSpec> ExpandRuns(const ExperimentConfig& c) {
+double EffectiveMemoryLimitMb(const ExperimentConfig& c, int jobs) {
+  if (c.memory_limit_mb > 0) return c.memory_limit_mb;
+  return std::max(1.0, std::floor(DefaultMemoryLimitMb() / std::max(1, jobs)));
+}
+
+std::vector<RunSpec> ExpandRuns(const ExperimentConfig& c, int jobs) {
+  const double memory_mb = EffectiveMemoryLimitMb(c, jobs);
   std::vector<RunSpec> runs;
   std::set<std::string> seen;
   std::vector<std::string> options;
@@ -68,8 +74,9 @@ std::vector<RunSpec> ExpandRuns(const ExperimentConfig& c) {
           r.step_rad = step;
           r.seed = seed;
           r.scenario_hash = hash;
+          r.memory_limit_mb = memory_mb;
           r.key = RunKey(hash, c.planners[pi].name, options[pi], step, seed, c.time_limit_s,
-                         c.node_limit, c.memory_limit_mb);
+                         c.node_limit, memory_mb);
           if (seen.insert(r.key).second) runs.push_back(std::move(r));
         }
   }
@@ -105,7 +112,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   RunnerSummary summary;
-  const std::vector<RunSpec> listed = Shard(ExpandRuns(c), o.shard_k, o.shard_n);
+  const std::vector<RunSpec> listed = Shard(ExpandRuns(c, o.jobs), o.shard_k, o.shard_n);
   summary.listed = static_cast<int64_t>(listed.size());
   const std::set<std::string> done = db.Keys();
   std::vector<const RunSpec*> todo;
@@ -161,8 +168,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       po.step_rad = r.step_rad;
       po.time_limit_s = c.time_limit_s > 0 ? c.time_limit_s : std::numeric_limits<double>::infinity();
       po.node_limit = c.node_limit;
-      // Runs in parallel share the machine: each gets its share of the default.
-      po.memory_limit_mb = c.memory_limit_mb > 0 ? c.memory_limit_mb : DefaultMemoryLimitMb() / jobs;
+      po.memory_limit_mb = r.memory_limit_mb;  // runs in parallel share the machine
       PlanResult result;
       try {
         const auto planner = registry.Create(p.name, p.options);  // one planner object per run
@@ -187,6 +193,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       row.seed = static_cast<int64_t>(r.seed);
       row.time_limit_s = c.time_limit_s;
       row.node_limit = c.node_limit;
+      row.memory_limit_mb = r.memory_limit_mb;
       row.status = ToString(result.status);
       row.message = result.message;
       row.senses_all = result.senses_all;

@@ -19,13 +19,18 @@ class DubinsCli : public sensepath::testing::CliTest {};
 TEST_F(DubinsCli, WritesLengthAndWordPerLine) {
   const CliRun r = Sensepath("dubins",
                           "0,0,0,1000,0,0,1700\n"
-                          "# a comment and a blank line are skipped\n\n"
+                          "# a comment and a blank line get an empty line\n\n"
                           "0,0,0,0,8500,3.141592653589793,1700\n");
   ASSERT_EQ(r.code, 0) << r.err;
   std::istringstream in(r.out);
-  std::string a, b;
+  std::string a, comment, blank, b, rest;
   std::getline(in, a);
+  std::getline(in, comment);
+  std::getline(in, blank);
   std::getline(in, b);
+  EXPECT_EQ(comment, "");
+  EXPECT_EQ(blank, "");
+  EXPECT_FALSE(std::getline(in, rest)) << "output line k answers input line k";
   EXPECT_NEAR(std::stod(a.substr(0, a.find(','))), 1000.0, 1e-9);
   EXPECT_TRUE(a.ends_with(",LSL") || a.ends_with(",RSR")) << a;
   // A left U-turn with a 5100 ft straight: pi * 1700 + 5100.
@@ -38,6 +43,15 @@ TEST_F(DubinsCli, AllWritesSixLengths) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), ','), 5) << r.out;
   EXPECT_NE(r.out.find("inf"), std::string::npos) << r.out;  // the mixed words do not exist
+}
+
+TEST_F(DubinsCli, AbsurdHeadingsAndBinaryGarbageAreRefusedPrintably) {
+  ExpectOneLineError(Sensepath("dubins", "0,0,1e16,1,1,1,1700\n"), "h0 must be within +-1e6 rad");
+  ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,-1e308,1700\n"), "h1 must be within +-1e6 rad");
+  const CliRun r = Sensepath("dubins", std::string("0,0,\x01\x1b[31m\xff", 11) + ",1,1,1,1700\n");
+  ExpectOneLineError(r, "line 1");
+  EXPECT_NE(r.err.find("\\x01\\x1B[31m\\xFF"), std::string::npos) << r.err;
+  for (char c : r.err) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << int(c);
 }
 
 TEST_F(DubinsCli, BadLinesAreOneLineErrorsNamingTheLine) {

@@ -95,11 +95,14 @@ TEST_F(FormatsCli, OpenPathsThroughDiskRegionsPlanAndVerify) {
   // The drawing shows the two regions (radius 0.2 and 0.3 Rt) and the disk sensor at the
   // sensing of the middle target.
   const std::string svg = sensepath::testing::Slurp(dir_ / "p.svg");
-  size_t circles = 0;
-  for (size_t at = svg.find("fill-opacity=\"0.08\""); at != std::string::npos;
-       at = svg.find("fill-opacity=\"0.08\"", at + 1))
-    ++circles;
-  EXPECT_EQ(circles, 3u) << svg;
+  const auto count = [&svg](const std::string& needle) {
+    size_t n = 0;
+    for (size_t at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("fill=\"#888\" fill-opacity=\"0.08\""), 2u) << svg;  // the regions
+  EXPECT_EQ(count("fill-opacity=\"0.06\" stroke=\""), 1u) << svg;      // the disk sensor
+  EXPECT_EQ(count("<polygon fill="), 0u) << svg;                           // no footprint
   Write("plan.json", r.out);
   const CliRun v = Sensepath("verify --scenario regions.json --plan plan.json");
   EXPECT_EQ(v.code, 0) << v.out;

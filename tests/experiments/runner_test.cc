@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -61,11 +62,11 @@ TEST_F(Runner, ExpandsConfigInOrderAndSkipsOptionalPlanners) {
   ASSERT_EQ(c.planners.size(), 2u);
   EXPECT_EQ(c.skipped_planners, std::vector<std::string>{"not-yet-there"});
   EXPECT_EQ(c.planners[1].options.at("sensing"), "along");
-  const auto runs = ExpandRuns(c);
+  const auto runs = ExpandRuns(c, 1);
   EXPECT_EQ(runs.size(), 8u * 2 * 2 * 2);
   EXPECT_EQ(runs[0].scenario, 0);
   EXPECT_EQ(runs[0].planner, 0);
-  EXPECT_EQ(ExpandRuns(c)[5].key, runs[5].key);  // deterministic
+  EXPECT_EQ(ExpandRuns(c, 1)[5].key, runs[5].key);  // deterministic
 }
 
 TEST_F(Runner, YamlAndJsonConfigsAgree) {
@@ -75,8 +76,8 @@ TEST_F(Runner, YamlAndJsonConfigsAgree) {
                                    "  - {name: not-yet-there, optional: true}\n"
                                    "steps_rad: [0.235, 0.353]\nseeds: [1, 2]\ntime_limit_s: 10\n";
   std::ofstream(Path("c.json")) << Base().dump();
-  const auto y = ExpandRuns(ReadExperimentConfig(Path("c.yaml"), registry_));
-  const auto j = ExpandRuns(ReadExperimentConfig(Path("c.json"), registry_));
+  const auto y = ExpandRuns(ReadExperimentConfig(Path("c.yaml"), registry_), 1);
+  const auto j = ExpandRuns(ReadExperimentConfig(Path("c.json"), registry_), 1);
   ASSERT_EQ(y.size(), j.size());
   for (size_t i = 0; i < y.size(); ++i) EXPECT_EQ(y[i].key, j[i].key);
 }
@@ -87,25 +88,48 @@ TEST_F(Runner, RunKeyIsIndependentOfTheConfigThatListsIt) {
   other["planners"] = json::parse(R"([{"name": "potential-single", "label": "renamed",
                                        "options": {"sensing": "along"}}])");
   other["steps_rad"] = {0.353};
-  const auto a = ExpandRuns(ParseExperimentConfig(Base(), "", registry_));
-  const auto b = ExpandRuns(ParseExperimentConfig(other, "", registry_));
+  const auto a = ExpandRuns(ParseExperimentConfig(Base(), "", registry_), 1);
+  const auto b = ExpandRuns(ParseExperimentConfig(other, "", registry_), 1);
   std::set<std::string> keys;
   for (const auto& r : a) keys.insert(r.key);
   for (const auto& r : b) EXPECT_TRUE(keys.count(r.key)) << "same run, same key";
   // Giving a default explicitly is the same run as leaving it out.
   json explicit_default = Base();
   explicit_default["planners"][0]["options"] = {{"sensing", "nodes"}, {"max_steps", 5000}};
-  EXPECT_EQ(ExpandRuns(ParseExperimentConfig(explicit_default, "", registry_))[0].key, a[0].key);
+  EXPECT_EQ(ExpandRuns(ParseExperimentConfig(explicit_default, "", registry_), 1)[0].key, a[0].key);
   // Anything that changes the result changes the key.
   const auto& r = a[0];
   const ExperimentConfig c = ParseExperimentConfig(Base(), "", registry_);
   const std::string opts = CanonicalOptions(c.planners[0].all_options);
-  const std::string k = RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 10, 0, 0);
+  const std::string k = RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 10, 0, r.memory_limit_mb);
   EXPECT_EQ(k, r.key);
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 11, 0, 0));
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 2, 10, 0, 0));
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.2351, 1, 10, 0, 0));
-  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 1, 10, 0, 0));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 1, 11, 0, r.memory_limit_mb));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.235, 2, 10, 0, r.memory_limit_mb));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", opts, 0.2351, 1, 10, 0, r.memory_limit_mb));
+  EXPECT_NE(k, RunKey(r.scenario_hash, "potential-single", "{}", 0.235, 1, 10, 0, r.memory_limit_mb));
+}
+
+TEST_F(Runner, TheMemoryLimitARunGetsIsStoredAndInItsKey) {
+  // Without memory_limit_mb every run gets its share of the default: 60 % of physical memory
+  // over --jobs. Runs with other shares (other hosts, other --jobs) are other runs.
+  const ExperimentConfig c = ParseExperimentConfig(Base(), "", registry_);
+  const auto one = ExpandRuns(c, 1), two = ExpandRuns(c, 2);
+  EXPECT_EQ(one[0].memory_limit_mb, std::floor(DefaultMemoryLimitMb()));
+  EXPECT_EQ(two[0].memory_limit_mb, std::floor(DefaultMemoryLimitMb() / 2));
+  EXPECT_NE(one[0].key, two[0].key);
+  json fixed = Base();
+  fixed["memory_limit_mb"] = 512;
+  const ExperimentConfig f = ParseExperimentConfig(fixed, "", registry_);
+  EXPECT_EQ(ExpandRuns(f, 1)[0].key, ExpandRuns(f, 2)[0].key) << "an explicit limit is every run's";
+  EXPECT_EQ(ExpandRuns(f, 3)[0].memory_limit_mb, 512);
+  ResultsDb db(Path("m.sqlite"));
+  std::ostringstream log;
+  RunnerOptions o;
+  o.jobs = 2;
+  json small = Base();
+  small["scenarios"]["generate"]["count"] = 1;
+  RunExperiment(ParseExperimentConfig(small, "", registry_), registry_, db, o, log);
+  for (const RunRow& r : db.Rows()) EXPECT_EQ(r.memory_limit_mb, two[0].memory_limit_mb);
 }
 
 TEST_F(Runner, BadConfigsNameTheField) {
@@ -155,7 +179,7 @@ TEST_F(Runner, ScenarioFileSourcesResolveAgainstTheConfig) {
 }
 
 TEST_F(Runner, ShardsPartitionTheRunList) {
-  const auto runs = ExpandRuns(ParseExperimentConfig(Base(), "", registry_));
+  const auto runs = ExpandRuns(ParseExperimentConfig(Base(), "", registry_), 1);
   std::multiset<std::string> all;
   for (int k = 1; k <= 3; ++k)
     for (const auto& r : Shard(runs, k, 3)) all.insert(r.key);
@@ -224,6 +248,27 @@ TEST_F(Runner, ResumesAndShardsMergeToOneRun) {
   EXPECT_NEAR(r.length_rt * 1700.0, r.length, 1e-6);
 }
 
+TEST_F(Runner, DatabasesCarryTheirSchemaVersion) {
+  { ResultsDb db(Path("v.sqlite")); }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(Path("v.sqlite").c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &st, nullptr);
+  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(st, 0), kResultsSchemaVersion);
+  sqlite3_finalize(st);
+  sqlite3_exec(db, "PRAGMA user_version = 7", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  for (auto mode : {ResultsDb::Mode::kReadOnly, ResultsDb::Mode::kReadWrite}) {
+    try {
+      ResultsDb again(Path("v.sqlite"), mode);
+      ADD_FAILURE() << "a newer schema was opened";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("schema version 7"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(Runner, OlderDatabasesGainNewColumnsAndMerge) {
   // A database written before the all_options column existed.
   sqlite3* db = nullptr;
@@ -237,6 +282,8 @@ TEST_F(Runner, OlderDatabasesGainNewColumnsAndMerge) {
             SQLITE_OK);
   sqlite3_close(db);
   ResultsDb merged(Path("new.sqlite"));
+  // Read-only, the missing columns read as empty.
+  EXPECT_EQ(ResultsDb(Path("old.sqlite"), ResultsDb::Mode::kReadOnly).Rows().at(0).label, "old");
   EXPECT_EQ(merged.MergeFrom(Path("old.sqlite")), 1);
   const auto rows = merged.Rows();
   ASSERT_EQ(rows.size(), 1u);

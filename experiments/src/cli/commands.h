@@ -41,17 +41,34 @@ struct ScenarioFlags {
   Scenario Read() const;
 };
 
-/// --step-rad / --step / --seed / --time-limit / --node-limit, shared by the verbs that plan.
+/// The limits of a plan, one rule in every verb and in experiment configs: a positive value is
+/// the limit; 0 means none for --time-limit and --node-limit, and the default (60 % of physical
+/// memory, shared among parallel runs) for --memory-limit; a negative or non-finite value is
+/// refused naming the flag.
+struct LimitFlags {
+  double time_limit_s = 0.0;
+  int64_t node_limit = 0;
+  double memory_limit_mb = 0.0;
+  CLI::Option* time_flag = nullptr;
+  CLI::Option* node_flag = nullptr;
+  CLI::Option* memory_flag = nullptr;
+
+  /// `time_default` is the help text's default ("none" for plan).
+  void AddTo(CLI::App& app, const std::string& time_default = "none");
+  /// Throws InputError naming the flag for a negative or non-finite value.
+  void Check() const;
+  /// Sets the given limits in `options` (0 = none: infinite time, no node limit).
+  void ApplyTo(PlanOptions& options) const;
+};
+
+/// --step-rad / --step / --seed and the limits, shared by the verbs that plan.
 struct PlanFlags {
   double step_rad = 0.0;
   double step_ft = 0.0;
   uint64_t seed = 1;
-  double time_limit_s = 0.0;
-  int64_t node_limit = 0;
-  double memory_limit_mb = 0.0;
+  LimitFlags limits;
   CLI::Option* step_rad_flag = nullptr;
   CLI::Option* step_ft_flag = nullptr;
-  CLI::Option* time_limit_flag = nullptr;
 
   void AddTo(CLI::App& app);
   /// Resolves the step against the scenario's turn radius; throws InputError on bad values.

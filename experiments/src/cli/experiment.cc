@@ -19,7 +19,7 @@ Command AddExperimentCommand(CLI::App& parent) {
     std::string config, db, shard;
     int jobs = 0;
     int max_scenarios = 0;
-    double time_limit = -1.0;
+    LimitFlags limits;
     bool dry_run = false;
   };
   auto a = std::make_shared<Args>();
@@ -33,8 +33,7 @@ Command AddExperimentCommand(CLI::App& parent) {
   app->add_option("--shard", a->shard, "Run only slice K of N of the run list, K/N with 1<=K<=N");
   app->add_option("--max-scenarios", a->max_scenarios,
                   "Keep only the first N scenarios of each target count (smoke tests)");
-  app->add_option("--time-limit", a->time_limit,
-                  "Override the config's per-run time limit, s (0 = none)");
+  a->limits.AddTo(*app, "the config's time_limit_s, else 60");
   app->add_flag("--dry-run", a->dry_run,
                 "Validate the config and print what it would run as one JSON line (no database)");
   return {app, [a]() -> int {
@@ -49,11 +48,11 @@ Command AddExperimentCommand(CLI::App& parent) {
                 if (++kept[s.targets.size()] <= a->max_scenarios) subset.push_back(std::move(s));
               config.scenarios = std::move(subset);
             }
-            if (a->time_limit != -1.0) {
-              if (!std::isfinite(a->time_limit) || a->time_limit < 0)
-                throw InputError("--time-limit must be non-negative");
-              config.time_limit_s = a->time_limit;
-            }
+            // The flags override the config, under the same rule (0 = none / the default).
+            a->limits.Check();
+            if (a->limits.time_flag->count() > 0) config.time_limit_s = a->limits.time_limit_s;
+            if (a->limits.node_flag->count() > 0) config.node_limit = a->limits.node_limit;
+            if (a->limits.memory_flag->count() > 0) config.memory_limit_mb = a->limits.memory_limit_mb;
             experiments::RunnerOptions o;
             if (!a->shard.empty()) experiments::ParseShard(a->shard, &o.shard_k, &o.shard_n);
             if (a->jobs < 0) throw InputError("--jobs must be positive");
@@ -61,13 +60,16 @@ Command AddExperimentCommand(CLI::App& parent) {
                                  : std::max(1u, std::thread::hardware_concurrency());
             o.progress_bar = isatty(STDERR_FILENO) != 0;
             if (a->dry_run) {
-              const auto runs = experiments::Shard(experiments::ExpandRuns(config), o.shard_k, o.shard_n);
+              const auto runs = experiments::Shard(experiments::ExpandRuns(config, o.jobs),
+                                                   o.shard_k, o.shard_n);
               nlohmann::json j = {{"name", config.name},
                                   {"scenarios", config.scenarios.size()},
                                   {"steps_rad", config.steps_rad},
                                   {"seeds", config.seeds},
                                   {"time_limit_s", config.time_limit_s},
                                   {"node_limit", config.node_limit},
+                                  {"memory_limit_mb",
+                                   experiments::EffectiveMemoryLimitMb(config, o.jobs)},
                                   {"skipped_planners", config.skipped_planners},
                                   {"runs", runs.size()}};
               nlohmann::json planners = nlohmann::json::array();

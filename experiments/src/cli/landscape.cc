@@ -10,6 +10,7 @@
 #include "sensepath/experiments/builtin.h"
 #include "sensepath/experiments/landscape.h"
 #include "sensepath/experiments/svg.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::cli {
 
@@ -26,6 +27,18 @@ std::vector<double> ParseNumbers(const std::string& text, const char* flag) {
   }
   return out;
 }
+// The trace planner must search the landscape's own parameterization: a tree searcher
+// evaluates no points of it, a linkage planner not the headings of a dubins landscape.
+void CheckTracePlanner(const std::string& planner, const std::string& param) {
+  if (!experiments::BuiltinRegistry().Find(planner))
+    throw InputError("--trace-planner: unknown planner '" + planner + "' (see `sensepath planners`)");
+  const bool dubins = planner.rfind("dubins-", 0) == 0, linkage = planner.rfind("linkage-", 0) == 0;
+  if (param == "linkage" ? !linkage : !dubins)
+    throw InputError("--trace-planner: '" + planner + "' does not search the --param " + param +
+                     " variables; use a " + (param == "linkage" ? "linkage-*" : "dubins-*") +
+                     " planner");
+}
+
 }  // namespace
 
 Command AddLandscapeCommand(CLI::App& parent) {
@@ -49,10 +62,18 @@ Command AddLandscapeCommand(CLI::App& parent) {
   app->add_option("--base", a->base, "Values of the other variables, rad (default 0)");
   app->add_option("--opt", a->opts, "Linkage geometry key=value (standoff, offset, breakage)");
   app->add_option("--out", a->out, "CSV output (default stdout)");
-  app->add_option("--trace-planner", a->trace_planner,
-                  "Also run this planner on the same order and write the points it evaluated");
-  app->add_option("--trace-out", a->trace_out, "CSV of the traced points (with --trace-planner)");
+  CLI::Option* trace_planner = app->add_option(
+      "--trace-planner", a->trace_planner,
+      "Also run this planner on the same order and write the points it evaluated: a dubins-* "
+      "planner with --param dubins or dubins-reduced, a linkage-* planner with --param linkage "
+      "(needs --trace-out)");
+  CLI::Option* trace_out =
+      app->add_option("--trace-out", a->trace_out, "CSV of the traced points (needs --trace-planner)");
+  trace_planner->needs(trace_out);
+  trace_out->needs(trace_planner);
   return {app, [a]() -> int {
+            // Every combination is checked before any work.
+            if (!a->trace_planner.empty()) CheckTracePlanner(a->trace_planner, a->param);
             const Scenario scenario = a->scenario.Read();
             experiments::LandscapeRequest r;
             r.param = a->param;
@@ -73,7 +94,6 @@ Command AddLandscapeCommand(CLI::App& parent) {
                 << " jumps per line, total variation " << rough.total_variation_rt
                 << " Rt per line, largest jump " << rough.largest_jump_rt << " Rt\n";
             if (!a->trace_planner.empty()) {
-              if (a->trace_out.empty()) throw InputError("--trace-planner needs --trace-out");
               KeyValues kv;
               if (!a->order.empty()) kv["order"] = a->order;
               for (const auto& [k, v] : r.linkage) kv[k] = v;
@@ -81,6 +101,14 @@ Command AddLandscapeCommand(CLI::App& parent) {
               o.record_trace = true;
               const PlanResult res = experiments::BuiltinRegistry().Create(a->trace_planner, kv)->Plan(scenario, o);
               if (res.status == PlanStatus::kInvalidInput) throw InputError(res.message);
+              const size_t dim = static_cast<size_t>(
+                  experiments::LandscapeDimension(scenario, a->param, r.linkage));
+              const size_t want = dim + 2;  // order index, the variables, length
+              if (!res.trace.empty() && res.trace.front().size() != want)
+                throw InputError("--trace-planner: '" + a->trace_planner + "' evaluates " +
+                                 std::to_string(res.trace.front().size() - 2) +
+                                 " variables, the --param " + a->param + " landscape has " +
+                                 std::to_string(dim));
               std::ostringstream csv;
               csv.precision(10);
               csv << "order_index";

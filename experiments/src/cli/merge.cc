@@ -1,5 +1,4 @@
 // `sensepath merge OUT IN...`: joins shard databases (INSERT OR IGNORE by run key).
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -21,10 +20,11 @@ Command AddMergeCommand(CLI::App& parent) {
   app->add_option("out", a->out, "Output database (created if missing)")->required();
   app->add_option("in", a->in, "Input databases")->required();
   return {app, [a]() -> int {
-            for (const auto& in : a->in)
-              if (!std::filesystem::is_regular_file(in))
-                throw InputError("merge: cannot read database '" + in + "'");
-            experiments::ResultsDb out(a->out);
+            using experiments::ResultsDb;
+            // Every input is opened and checked (read-only) before OUT is created, so a bad
+            // input is reported under its own name and leaves no output file behind.
+            for (const auto& in : a->in) ResultsDb(in, ResultsDb::Mode::kReadOnly, "merge");
+            ResultsDb out(a->out, ResultsDb::Mode::kReadWrite, "merge: OUT");
             int64_t added = 0;
             for (const auto& in : a->in) added += out.MergeFrom(in);
             std::cerr << "sensepath: merge: " << added << " runs added, " << out.Count()

@@ -6,6 +6,7 @@
 #include "sensepath/core/error.h"
 #include "sensepath/experiments/builtin.h"
 #include "sensepath/experiments/svg.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::cli {
 
@@ -64,7 +65,7 @@ Command AddPlanCommand(CLI::App& parent) {
             if (!a->svg.empty()) experiments::WriteTextFile(a->svg, experiments::RenderSvg(scenario, {r}));
             if (!r.senses_all || !r.closes) {
               std::cerr << "sensepath: plan: " << ToString(r.status) << ": "
-                        << (!r.message.empty() ? r.message
+                        << (!r.message.empty() ? Printable(r.message)
                             : !r.senses_all    ? "not every target is sensed"
                                                : "the closed tour does not return to its start pose")
                         << "\n";

@@ -1,7 +1,9 @@
 #include <cmath>
+#include <limits>
 
 #include "commands.h"
 #include "sensepath/core/error.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::cli {
 
@@ -28,6 +30,7 @@ Scenario ScenarioFlags::Read() const {
     throw InputError("--format dtspn needs --turn-radius (a DTSPN instance gives none)");
   if (given && (!std::isfinite(turn_radius) || turn_radius <= 0.0))
     throw InputError("--turn-radius must be a positive number");
+  experiments::RequireReadableFile(path, "--scenario");
   try {
     return ReadScenario(path, f, turn_radius);
   } catch (const InputError& e) {
@@ -39,16 +42,46 @@ Scenario ScenarioFlags::Read() const {
   }
 }
 
+void LimitFlags::AddTo(CLI::App& app, const std::string& time_default) {
+  time_flag = app.add_option("--time-limit", time_limit_s,
+                             "Wall-time limit per plan, s; 0 = none (default " + time_default + ")");
+  node_flag = app.add_option("--node-limit", node_limit,
+                             "Limit on tree nodes alive at once; 0 = none (default none)");
+  memory_flag = app.add_option(
+      "--memory-limit", memory_limit_mb,
+      "Limit on tree node memory, MiB; 0 = the default, 60 % of physical memory (shared among "
+      "parallel runs)");
+}
+
+void LimitFlags::Check() const {
+  if (!std::isfinite(time_limit_s) || time_limit_s < 0.0)
+    throw InputError("--time-limit must be non-negative, in s (0 = none)");
+  if (node_limit < 0) throw InputError("--node-limit must be non-negative (0 = none)");
+  if (!std::isfinite(memory_limit_mb) || memory_limit_mb < 0.0)
+    throw InputError("--memory-limit must be non-negative, in MiB (0 = the default)");
+}
+
+void LimitFlags::ApplyTo(PlanOptions& o) const {
+  Check();
+  if (time_flag->count() > 0)
+    o.time_limit_s = time_limit_s > 0 ? time_limit_s : std::numeric_limits<double>::infinity();
+  if (node_flag->count() > 0) o.node_limit = node_limit;
+  if (memory_flag->count() > 0) o.memory_limit_mb = memory_limit_mb;
+}
+
 void PlanFlags::AddTo(CLI::App& app) {
-  step_rad_flag = app.add_option("--step-rad", step_rad,
-                             "Discrete step as heading change dpsi = dS/Rt, rad (default 0.2353)");
-  step_ft_flag = app.add_option("--step", step_ft, "Discrete step dS in scenario units (default 400 ft)");
+  step_rad_flag = app.add_option(
+      "--step-rad", step_rad,
+      "Discrete step as heading change dpsi = dS/Rt, rad (default 0.2353, whatever the turn "
+      "radius)");
+  step_ft_flag = app.add_option(
+      "--step", step_ft,
+      "Discrete step dS in the scenario's length unit (default 0.2353 Rt: 400 ft at the thesis's "
+      "Rt of 1700 ft)");
   step_rad_flag->excludes(step_ft_flag);
   step_ft_flag->excludes(step_rad_flag);
   app.add_option("--seed", seed, "Seed of every random choice")->capture_default_str();
-  time_limit_flag = app.add_option("--time-limit", time_limit_s, "Wall-time limit per plan, s (default none)");
-  app.add_option("--node-limit", node_limit, "Limit on tree nodes alive at once (default none)");
-  app.add_option("--memory-limit", memory_limit_mb, "Limit on tree node memory, MiB (default 60 % of physical memory)");
+  limits.AddTo(app);
 }
 
 PlanOptions PlanFlags::Resolve(double turn_radius) const {
@@ -63,15 +96,7 @@ PlanOptions PlanFlags::Resolve(double turn_radius) const {
     if (!std::isfinite(step_ft) || step_ft <= 0.0) throw InputError("--step must be a positive number");
     o.step_rad = step_ft / turn_radius;
   }
-  if (time_limit_flag->count() > 0) {
-    if (!(time_limit_s > 0.0)) throw InputError("--time-limit must be positive");
-    o.time_limit_s = time_limit_s;
-  }
-  if (node_limit < 0) throw InputError("--node-limit must be non-negative");
-  o.node_limit = node_limit;
-  if (!(memory_limit_mb >= 0.0) || !std::isfinite(memory_limit_mb))
-    throw InputError("--memory-limit must be non-negative");
-  o.memory_limit_mb = memory_limit_mb;
+  limits.ApplyTo(o);
   o.Validate();
   return o;
 }

@@ -1,5 +1,4 @@
 // `sensepath report`: the §4.1.2 statistics of a results database.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -14,7 +13,7 @@ Command AddReportCommand(CLI::App& parent) {
     std::string db, format = "md", metric = "length_rt", paired, pdf;
     double pdf_step = 0.0;
     int pdf_targets = 0;
-    bool fit = false;
+    bool fit = false, runs = false;
     double fit_min = 0.177, fit_max = 0.412;
   };
   auto a = std::make_shared<Args>();
@@ -23,7 +22,11 @@ Command AddReportCommand(CLI::App& parent) {
       "Statistics of a results database (thesis §4.1.2): mean, standard deviation and the 99.7 % "
       "one-sided bound from the 5,000-bin z-score pdf, by planner x step x target count");
   app->add_option("--db", a->db, "Results database")->required();
-  app->add_option("--format", a->format, "md, csv or latex")->capture_default_str();
+  app->add_option("--format", a->format, "md, csv or latex; with --runs: csv or json (JSON Lines)")
+      ->capture_default_str();
+  app->add_flag("--runs", a->runs,
+                "Print the runs the statistics count (the latest of each label, scenario, step "
+                "and seed), every column, instead of a table");
   app->add_option("--metric", a->metric,
                   "length_rt, length, wall_s, time_to_best_s, nodes_expanded, peak_nodes, "
                   "evaluations, iterations")
@@ -41,18 +44,29 @@ Command AddReportCommand(CLI::App& parent) {
   app->add_option("--fit-min", a->fit_min, "Smallest step of the fit, rad")->capture_default_str();
   app->add_option("--fit-max", a->fit_max, "Largest step of the fit, rad")->capture_default_str();
   return {app, [a]() -> int {
-            if (a->format != "md" && a->format != "csv" && a->format != "latex")
-              throw InputError("--format: expected md, csv or latex, got '" + a->format + "'");
+            if (a->runs ? a->format != "csv" && a->format != "json"
+                        : a->format != "md" && a->format != "csv" && a->format != "latex")
+              throw InputError("--format: expected " +
+                               std::string(a->runs ? "csv or json with --runs" : "md, csv or latex") +
+                               ", got '" + a->format + "'");
             experiments::CheckMetric(a->metric);
-            if (!std::filesystem::is_regular_file(a->db))
-              throw InputError("--db: cannot read results database '" + a->db + "'");
-            experiments::ResultsDb db(a->db);
+            // Read-only: a report never writes to (or creates anything in) the file.
+            const experiments::ResultsDb db(a->db, experiments::ResultsDb::Mode::kReadOnly);
             int64_t superseded = 0;
-            const auto rows = experiments::LatestRuns(db.Rows(), &superseded);
+            const auto all = db.Rows();
+            if (all.empty()) {
+              std::cerr << "sensepath: report: '" << a->db << "' holds no runs\n";
+              return 0;
+            }
+            const auto rows = experiments::LatestRuns(all, &superseded);
             if (superseded > 0)
               std::cerr << "sensepath: report: " << superseded
                         << " runs left out, superseded by a later run of the same label, scenario, "
                            "step and seed\n";
+            if (a->runs) {
+              std::cout << experiments::RenderRuns(rows, a->format);
+              return 0;
+            }
             experiments::Table table;
             if (!a->pdf.empty()) {
               table = experiments::PdfTable(rows, a->pdf, a->metric, a->pdf_step, a->pdf_targets);

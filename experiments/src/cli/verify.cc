@@ -1,10 +1,10 @@
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "sensepath/core/error.h"
 #include "sensepath/core/verify.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::cli {
 
@@ -22,11 +22,10 @@ Command AddVerifyCommand(CLI::App& parent) {
   app->add_option("--plan", a->plan, "Plan JSON (from `sensepath plan --json`)")->required();
   return {app, [a]() -> int {
             const Scenario scenario = a->scenario.Read();
-            std::ifstream in(a->plan);
-            if (!in) throw InputError("cannot open plan file '" + a->plan + "'");
+            const std::string text = experiments::ReadTextFile(a->plan, "--plan");
             nlohmann::json j;
             try {
-              j = nlohmann::json::parse(in);
+              j = nlohmann::json::parse(text);
             } catch (const nlohmann::json::exception& e) {
               throw InputError(a->plan + ": malformed JSON (" + std::string(e.what()).substr(0, 120) + ")");
             }

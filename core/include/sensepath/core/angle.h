@@ -9,6 +9,12 @@ namespace sensepath {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+/// Largest heading magnitude accepted as input, rad. Headings are reduced modulo kTwoPi, which
+/// differs from 2 pi by about 2.4e-16, so a heading h wraps with an error of up to
+/// |h| / (2 pi) * 2.4e-16 rad: 4e-11 rad at 1e6 rad, but 0.4 rad at 1e16, where the angle means
+/// nothing. Readers refuse larger magnitudes rather than plan for an arbitrary heading.
+inline constexpr double kMaxAbsHeadingRad = 1e6;
+
 /// Wraps an angle to [0, 2*pi).
 inline double WrapTwoPi(double a) {
   double w = std::fmod(a, kTwoPi);

@@ -24,7 +24,11 @@
 // word that exists infeasible. Near a tangency of circles the straight or middle arc is known
 // only to the square root of that rounding (about 1e-7 rho for coordinates within a few rho of
 // the origin, growing as the square root of their magnitude); the length stays exact to first
-// order there, the segments reach the goal within that square root.
+// order there, the segments reach the goal within that square root. That square root is the
+// kernel's resolution in the poses: two poses closer than it to a word's edge are resolved to
+// the shorter side, so a pose a billionth of a turn radius straight behind the goal with the
+// same heading gets the coincident poses' length 0, not the full turn its literal coordinates
+// need.
 
 #include <array>
 #include <span>

@@ -41,6 +41,8 @@ struct ExperimentConfig {
 /// Reads a YAML or JSON file into JSON (YAML maps/sequences/scalars become JSON; scalars that
 /// look like numbers or booleans become those). Throws InputError if unreadable or malformed.
 nlohmann::json ReadYamlOrJson(const std::string& path);
+/// The same on the text of a config; `path` names it in errors.
+nlohmann::json ParseYamlOrJson(const std::string& text, const std::string& path);
 
 /// Validates and expands a config. Relative scenario file paths are resolved against
 /// `base_dir`. Every planner is built once through `registry` so unknown planners and options

@@ -11,6 +11,10 @@
 
 namespace sensepath::experiments {
 
+/// Largest world side, turning radii: far beyond the thesis's 2.35, and small enough that every
+/// coordinate and distance stays exact to well below a millionth of a turn radius.
+inline constexpr double kMaxWorldRt = 1e6;
+
 struct GenerateOptions {
   int targets = 3;
   int count = 1;
@@ -20,7 +24,9 @@ struct GenerateOptions {
   Footprint sensor = Footprint::Thesis();
 };
 
-/// Scenario k is a function of (seed, k) only, so any slice of a set can be regenerated.
+/// Scenario k is a function of (seed, k) only, so any slice of a set can be regenerated (and a
+/// set of any size written one scenario at a time). Both throw InputError for a target count
+/// outside 1..64 or a world outside (0, kMaxWorldRt].
 std::vector<Scenario> GenerateScenarios(const GenerateOptions& options);
 Scenario GenerateScenario(const GenerateOptions& options, int index);
 

@@ -19,6 +19,10 @@ struct Table {
 /// `format` is md, csv or latex; throws InputError naming --format otherwise.
 std::string RenderTable(const Table& table, const std::string& format);
 
+/// Rows with every column (results_db.h ForEachColumn), `format` csv (a header line) or json
+/// (one object per line, numbers as numbers).
+std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format);
+
 /// The value a metric takes in a row: length_rt, length, wall_s, time_to_best_s,
 /// nodes_expanded, peak_nodes, evaluations or iterations. Throws InputError naming --metric.
 double MetricValue(const RunRow& row, const std::string& metric);

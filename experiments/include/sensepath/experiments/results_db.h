@@ -1,11 +1,16 @@
 #pragma once
-// The results database of `sensepath experiment`: SQLite, one row per run in table `runs`
-// (schema in kRunsSchema). Like OMPL's benchmark databases it records what was run (scenario,
-// planner, options, step, seed, limits), what came out (status, length, times, counts, the
-// path's JSON) and where (code version, host, CPU). The run key, a hash of the run's inputs
+// The results database of `sensepath experiment`: SQLite, one row per run in table `runs`. Like
+// OMPL's benchmark databases it records what was run (scenario, planner, options, step, seed,
+// limits, the memory limit the run really got), what came out (status, length, times, counts,
+// the path's JSON) and where (code version, host, CPU). The run key, a hash of the run's inputs
 // independent of the config that listed it, is UNIQUE: re-running skips finished runs, shard
 // databases merge with INSERT OR IGNORE. WAL mode, one transaction per run: a SIGKILL loses only
 // the runs in flight.
+//
+// Opening checks the file before anything is written: SQLite's integrity check (a corrupt file
+// is refused with SQLite's own words), the schema version (PRAGMA user_version; a database of
+// a newer sensepath is refused, never rewritten), and that an existing SQLite file holds a
+// `runs` table (a foreign database is refused). Read-only opening (`report`) writes nothing.
 
 #include <cstdint>
 #include <memory>
@@ -32,7 +37,10 @@ struct RunRow {
   int targets = 0;
   int64_t seed = 0;
   double time_limit_s = 0.0;  ///< 0 = none
-  int64_t node_limit = 0;
+  int64_t node_limit = 0;     ///< 0 = none
+  /// The tree-memory limit this run got, MiB: the config's, or its share of the default
+  /// (DefaultMemoryLimitMb() / jobs). Part of the run key.
+  double memory_limit_mb = 0.0;
   std::string status;
   std::string message;
   bool senses_all = false;
@@ -51,10 +59,36 @@ struct RunRow {
   std::string finished_at;  ///< UTC, ISO 8601
 };
 
+/// The one list of the columns of `runs`, in order: calls f(name, field) for every column with
+/// the field of `row` (std::string, double, int64_t, int or bool). The schema, inserts, reads, merges and
+/// `report --runs` are all built from it.
+template <class Row, class F>
+void ForEachColumn(Row& r, F&& f) {
+  f("run_key", r.run_key); f("experiment", r.experiment); f("scenario_id", r.scenario_id);
+  f("scenario_hash", r.scenario_hash); f("scenario_json", r.scenario_json);
+  f("planner", r.planner); f("label", r.label); f("options", r.options);
+  f("all_options", r.all_options); f("step_rad", r.step_rad); f("targets", r.targets);
+  f("seed", r.seed); f("time_limit_s", r.time_limit_s); f("node_limit", r.node_limit);
+  f("memory_limit_mb", r.memory_limit_mb); f("status", r.status); f("message", r.message);
+  f("senses_all", r.senses_all); f("length", r.length); f("length_rt", r.length_rt);
+  f("wall_s", r.wall_s); f("time_to_best_s", r.time_to_best_s);
+  f("nodes_expanded", r.nodes_expanded); f("peak_nodes", r.peak_nodes);
+  f("evaluations", r.evaluations); f("iterations", r.iterations); f("path_json", r.path_json);
+  f("code_version", r.code_version); f("hostname", r.hostname); f("cpu", r.cpu);
+  f("finished_at", r.finished_at);
+}
+
+/// The schema version this build writes (PRAGMA user_version); databases of older versions are
+/// upgraded in place (missing columns added), newer ones refused.
+inline constexpr int kResultsSchemaVersion = 2;
+
 class ResultsDb {
  public:
-  /// Opens (creating if needed) the database; throws InputError if it cannot.
-  explicit ResultsDb(const std::string& path);
+  enum class Mode { kReadWrite, kReadOnly };
+  /// Opens the database (read-write creates it if missing); throws InputError, naming `flag`
+  /// and the path, if it cannot be opened, is corrupt, foreign or of a newer schema.
+  explicit ResultsDb(const std::string& path, Mode mode = Mode::kReadWrite,
+                     const std::string& flag = "--db");
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
   ResultsDb& operator=(const ResultsDb&) = delete;
@@ -66,12 +100,13 @@ class ResultsDb {
   /// Every row, in the order stored.
   std::vector<RunRow> Rows() const;
   /// Copies every row of another database file whose key is not here yet; returns rows added.
+  /// The input is opened read-only and checked as the constructor checks; its errors name it.
   int64_t MergeFrom(const std::string& path);
   int64_t Count() const;
 
  private:
   void Exec(const std::string& sql) const;
-  void AddMissingColumns();
+  void Check(Mode mode);
   sqlite3* db_ = nullptr;
   std::string path_;
 };

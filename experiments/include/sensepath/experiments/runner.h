@@ -22,18 +22,26 @@ struct RunSpec {
   double step_rad = 0.0;
   uint64_t seed = 1;
   std::string scenario_hash;
+  double memory_limit_mb = 0.0;  ///< EffectiveMemoryLimitMb()
   std::string key;   ///< RunKey()
 };
 
 /// The run key: hash of scenario content, planner, canonical options (every option, defaults
-/// filled in: PlannerSpec::all_options), step, seed and limits; the same run listed by two
-/// configs has the same key.
+/// filled in: PlannerSpec::all_options), step, seed and limits (the memory limit the run really
+/// gets, so runs from hosts of other memory sizes or with other --jobs never merge as one); the
+/// same run listed by two configs has the same key.
 std::string RunKey(const std::string& scenario_hash, const std::string& planner,
                    const std::string& canonical_options, double step_rad, uint64_t seed,
                    double time_limit_s, int64_t node_limit, double memory_limit_mb);
 
-/// Every run of a config, in a deterministic order. Duplicate keys are dropped.
-std::vector<RunSpec> ExpandRuns(const ExperimentConfig& config);
+/// The tree-memory limit every run of a sweep gets, MiB: the config's memory_limit_mb, or with 0
+/// the default (DefaultMemoryLimitMb(), 60 % of physical memory) shared among `jobs` parallel
+/// runs, in whole MiB (so the key does not depend on rounding).
+double EffectiveMemoryLimitMb(const ExperimentConfig& config, int jobs);
+
+/// Every run of a config run with `jobs` parallel runs, in a deterministic order. Duplicate
+/// keys are dropped.
+std::vector<RunSpec> ExpandRuns(const ExperimentConfig& config, int jobs);
 
 /// Shard `k` of `n` (1 <= k <= n): runs i with i % n == k - 1.
 std::vector<RunSpec> Shard(const std::vector<RunSpec>& runs, int k, int n);
@@ -41,7 +49,7 @@ std::vector<RunSpec> Shard(const std::vector<RunSpec>& runs, int k, int n);
 void ParseShard(const std::string& text, int* k, int* n);
 
 struct RunnerOptions {
-  int jobs = 1;
+  int jobs = 1;  ///< parallel runs; also divides the default memory limit
   int shard_k = 1, shard_n = 1;
   bool progress_bar = false;  ///< redraw a bar with ETA (stderr is a terminal)
 };

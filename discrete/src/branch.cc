@@ -5,6 +5,7 @@
 #include <random>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_multi.h"
 #include "sensepath/discrete/potential_single.h"
 
@@ -17,8 +18,9 @@ void BranchOptions::Declare(OptionSet& set) {
   set.Add("branch_probability", &branch_probability, "chance of branching at each node", 0.0, 1.0);
   set.Add("points", &points, "random points per branching", 1, 1000);
   set.Add("region", &region, "where random points are drawn", {"targets", "local"});
-  set.Add("region_margin", &region_margin, "targets region: growth of the bounding box", 0.0);
-  set.Add("local_radius", &local_radius, "local region: disc radius", 1e-6);
+  set.Add("region_margin", &region_margin, "targets region: growth of the bounding box, sensor widths",
+          0.0, 1e3);
+  set.Add("local_radius", &local_radius, "local region: disc radius, turn radii", 1e-6, 1e3);
   set.Add("max_branch_depth", &max_branch_depth, "nested branchings", 0, 100);
   set.Add("max_local_paths", &max_local_paths, "local paths in all", 0);
   set.Add("local_max_steps", &local_max_steps, "steps of one local path", 1);
@@ -46,8 +48,9 @@ class Brancher {
       lo_ = lo_.cwiseMin(p);
       hi_ = hi_.cwiseMax(p);
     }
-    lo_.array() -= o.region_margin;
-    hi_.array() += o.region_margin;
+    const double margin = o.region_margin * SensorWidth(model.scenario().sensor);
+    lo_.array() -= margin;
+    hi_.array() += margin;
   }
 
   double U() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
@@ -151,7 +154,7 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     result.status = PlanStatus::kTimeLimit;
     result.message = "time limit reached; best path so far";
   }
-  result.path = MovesToPath(model, b.best_);
+  result.path = model.ToPath(b.best_);
   result.stats.iterations = b.local_paths_;
   result.stats.nodes_expanded = static_cast<int64_t>(b.best_.size());
   result.details = {{"steps", static_cast<int>(b.best_.size())},

@@ -19,48 +19,6 @@ double SensorWidth(const Footprint& sensor) {
   return sensor.is_rectangle() ? sensor.cross_track() : 2.0 * sensor.reach();
 }
 
-double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const Frame& f,
-                            TargetMask sensed) {
-  if (sensed == model.all()) return 0.0;
-  const auto& targets = model.scenario().targets;
-  const double y_sensor = SensorWidth(model.scenario().sensor);
-  const double ds = model.ds();
-  const int n = static_cast<int>(targets.size());
-  // Nearest unsensed target N (first on ties, as the listing) and the farthest one.
-  int nearest = -1;
-  double d_near = std::numeric_limits<double>::infinity(), d_far = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (sensed & (TargetMask{1} << i)) continue;
-    const double dx = f.x - targets[i].x(), dy = f.y - targets[i].y();
-    const double d = std::sqrt(dx * dx + dy * dy);
-    if (d < d_near) {
-      d_near = d;
-      nearest = i;
-    }
-    d_far = std::max(d_far, d);
-  }
-  if (kind == InitialHeuristic::kFar) return std::max(0.0, d_far - 0.5 * y_sensor);
-  // F: the unsensed target farthest from N (first strictly greater, as the listing).
-  int farthest = -1;
-  double t_far = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (sensed & (TargetMask{1} << i)) continue;
-    const double t = (targets[nearest] - targets[i]).norm();
-    if (t > t_far) {
-      t_far = t;
-      farthest = i;
-    }
-  }
-  if (farthest < 0) return std::max(0.0, d_near - 0.5 * y_sensor);
-  const double first = kind == InitialHeuristic::kListing
-                           ? std::sqrt((f.x - targets[farthest].x()) * (f.x - targets[farthest].x()) +
-                                       (f.y - targets[farthest].y()) * (f.y - targets[farthest].y()))
-                           : d_near;
-  const double a = std::max(0.0, first - (0.5 * y_sensor + ds));
-  const double b = std::max(0.0, t_far - 2.0 * (0.5 * y_sensor + ds));
-  return a + b;
-}
-
 InitialHeuristicEvaluator::InitialHeuristicEvaluator(InitialHeuristic kind, const TreeModel& model)
     : kind_(kind),
       all_(model.all()),

@@ -27,7 +27,7 @@ void LrtaOptions::Declare(OptionSet& set) {
   set.Add("max_depth", &max_depth, "depth bound when the seed path fails", 1, 60000);
   set.Add("clean_tree", &clean_tree, "delete nodes deeper than the best path on improvement (§3.5.5)");
   set.Add("special_case", &special_case, "seed path: §3.1.4 turn-circle rule");
-  set.Add("table_cell", &table_cell, "heuristic=table: raster cell size", 1.0, 200.0);
+  set.Add("table_cell", &table_cell, "heuristic=table: raster cell, turn radii", 0.002, 0.1);
 }
 
 bool LrtaOptions::IsValid(std::string* error) const {
@@ -41,6 +41,16 @@ bool LrtaOptions::IsValid(std::string* error) const {
 namespace {
 
 constexpr uint32_t kInf = std::numeric_limits<uint32_t>::max();
+
+// Heuristics are whole units of R_t / 1700, the listing's unsigned whole feet at its turn
+// radius of 1700 ft (so in feet at that radius the search is the listing's, at any scale the
+// same). Lengths are truncated as the listing truncates; the 1e-6 unit of slack keeps a length
+// that is a whole number of units in one scale from dropping a unit to rounding in another.
+constexpr double kUnitsPerTurnRadius = 1700.0;
+uint32_t ToUnits(double length_rt) {
+  const double u = length_rt * kUnitsPerTurnRadius + 1e-6;
+  return u >= static_cast<double>(kInf) ? kInf - 1 : static_cast<uint32_t>(u);
+}
 constexpr int32_t kNoNode = -1;
 
 // The explored tree in two parallel arrays: the hot part a trial reads at every move (the
@@ -164,7 +174,7 @@ class LrtaSearch {
       : model_(model),
         kind_(InitialHeuristicFromString(o.heuristic)),
         prose_cull_(o.cull == "prose"),
-        ds_(static_cast<uint32_t>(model.ds())),
+        ds_(ToUnits(model.ds())),
         rng_(seed),
         initial_(kind_ == InitialHeuristic::kTable ? InitialHeuristic::kNear : kind_, model) {
     if (kind_ == InitialHeuristic::kTable) table_ = SensingTable::For(model, o.table_cell);
@@ -173,16 +183,9 @@ class LrtaSearch {
   uint32_t InitialH(const NodeState& s) const {
     if (s.sensed == model_.all()) return 0;
     if (kind_ != InitialHeuristic::kTable)
-      return static_cast<uint32_t>(initial_(s.frame, s.sensed));
-    const int st = table_->StateIndex(s.last, s.before);
-    int steps = 0;
-    const auto& targets = model_.scenario().targets;
-    for (int i = 0; i < model_.target_count(); ++i) {
-      if (s.sensed & (TargetMask{1} << i)) continue;
-      const Eigen::Vector2d q = s.frame.ToBody(targets[i]);
-      steps = std::max(steps, table_->Steps(st, q.x(), q.y()));
-    }
-    return static_cast<uint32_t>(steps) * ds_;
+      return ToUnits(initial_(s.frame, s.sensed));
+    int per_target[64];
+    return static_cast<uint32_t>(table_->TargetSteps(model_, s, per_target)) * ds_;
   }
 
   int32_t NewRoot() {
@@ -261,13 +264,13 @@ class LrtaSearch {
     }
     uint32_t& my_h = H(parent, slot);
     HotNode& n = arena_.hot(i);
-    const double best_ft = static_cast<double>(best) * ds_;
+    const double best_units = static_cast<double>(best) * ds_;
     // prose: child at depth count+1; listing: (h + count dS - dS) > best dS.
-    const double depth_ft = prose_cull_ ? static_cast<double>(count + 1) * ds_
-                                        : static_cast<double>(count) * ds_ - model_.ds();
+    const double depth_units = prose_cull_ ? static_cast<double>(count + 1) * ds_
+                                           : static_cast<double>(count - 1) * ds_;
     bool all_inf = true;
     for (int k = 0; k < n.child_count; ++k) {
-      if (n.child_h[k] != kInf && static_cast<double>(n.child_h[k]) + depth_ft > best_ft) {
+      if (n.child_h[k] != kInf && static_cast<double>(n.child_h[k]) + depth_units > best_units) {
         arena_.DeleteChildren(n.first_child + k);
         n.child_h[k] = kInf;
       }
@@ -430,7 +433,7 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
     result.status = PlanStatus::kFailed;
     result.message = "no path within max_depth senses every target";
   }
-  result.path = MovesToPath(model, best_moves);
+  result.path = model.ToPath(best_moves);
   result.stats.iterations = trials;
   result.stats.nodes_expanded = search.arena().created();
   result.stats.peak_nodes = search.arena().peak();

@@ -14,9 +14,9 @@ namespace sensepath::discrete {
 void OptimalOptions::Declare(OptionSet& set) {
   set.Add("sensing", &sensing, "where targets are sensed", {"nodes", "along"});
   set.Add("tree", &tree, "tree shape; auto prunes below 0.4706 rad", {"auto", "pruned", "full"});
-  set.Add("table_cell", &table_cell, "one-target step table: raster cell size", 1.0, 200.0);
-  set.Add("table_extent", &table_extent, "one-target step table: half-width of the raster", 500.0,
-          50000.0);
+  set.Add("table_cell", &table_cell, "one-target step table: raster cell, turn radii", 5e-4, 0.1);
+  set.Add("table_extent", &table_extent, "one-target step table: half-width of the raster, turn radii",
+          0.25, 30.0);
   set.Add("order_bound", &order_bound, "add the Held-Karp target-order term to the heuristic");
   set.Add("special_case", &special_case, "seed path: §3.1.4 turn-circle rule");
   set.Add("max_depth", &max_depth, "depth bound when the seed path fails", 1, 60000);
@@ -25,6 +25,12 @@ void OptimalOptions::Declare(OptionSet& set) {
 bool OptimalOptions::IsValid(std::string* error) const {
   if (table_extent < 4 * table_cell) {
     *error = "table_extent must be at least 4 table cells";
+    return false;
+  }
+  if (2.0 * table_extent / table_cell > SensingTable::kMaxCellsPerSide) {
+    *error = "table_extent / table_cell must be at most " +
+             std::to_string(SensingTable::kMaxCellsPerSide / 2) + " (a raster of at most " +
+             std::to_string(SensingTable::kMaxCellsPerSide) + " cells a side)";
     return false;
   }
   return true;
@@ -44,10 +50,6 @@ class Heuristic {
   Heuristic(const TreeModel& model, std::shared_ptr<const SensingTable> table, bool order_bound)
       : model_(model), table_(std::move(table)), n_(model.target_count()) {
     const auto& t = model.scenario().targets;
-    for (int i = 0; i < n_; ++i) {
-      tx_.push_back(t[i].x());
-      ty_.push_back(t[i].y());
-    }
     order_ = order_bound && n_ >= 2 && n_ <= kMaxOrderTargets;
     if (!order_) return;
     const double reach = model.scenario().sensor.reach();
@@ -78,15 +80,8 @@ class Heuristic {
 
   int operator()(const NodeState& s) const {
     if (s.sensed == model_.all()) return 0;
-    const int st = table_->StateIndex(s.last, s.before);
     int v[64];
-    int hmax = 0;
-    for (int i = 0; i < n_; ++i) {
-      if (s.sensed & (TargetMask{1} << i)) continue;
-      const double dx = tx_[i] - s.frame.x, dy = ty_[i] - s.frame.y;
-      v[i] = table_->Steps(st, s.frame.c * dx + s.frame.s * dy, -s.frame.s * dx + s.frame.c * dy);
-      hmax = std::max(hmax, v[i]);
-    }
+    const int hmax = table_->TargetSteps(model_, s, v);
     if (!order_) return hmax;
     const size_t unsensed = static_cast<size_t>(model_.all() & ~s.sensed);
     int horder = std::numeric_limits<int>::max();
@@ -99,7 +94,6 @@ class Heuristic {
   const TreeModel& model_;
   std::shared_ptr<const SensingTable> table_;
   int n_;
-  std::vector<double> tx_, ty_;
   bool order_ = false;
   std::vector<int> p_;
 };
@@ -190,7 +184,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     result.status = PlanStatus::kFailed;
     result.message = "no path within max_depth senses every target";
   }
-  result.path = MovesToPath(model, moves);
+  result.path = model.ToPath(moves);
   result.stats.iterations = expanded;
   result.stats.nodes_expanded = static_cast<int64_t>(arena.size());
   result.stats.peak_nodes = static_cast<int64_t>(arena.size());

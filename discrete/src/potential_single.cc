@@ -120,7 +120,7 @@ PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, Wa
     result.status = PlanStatus::kTimeLimit;
     result.message = "time limit reached before every target was sensed";
   }
-  result.path = MovesToPath(model, moves);
+  result.path = model.ToPath(moves);
   budget.MarkBest();
   const int steps = static_cast<int>(moves.size());
   result.stats.iterations = steps;

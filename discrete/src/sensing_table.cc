@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -18,6 +19,9 @@ namespace sensepath::discrete {
 namespace {
 
 constexpr uint8_t kUnreached = 255;
+// Grows the footprint of level 0 (and of a step's sweep) by 1e-9 R_t, so that one table is a
+// lower bound for every footprint whose vertices agree with its own to the cache key's 10 digits.
+constexpr double kFootprintSlack = 1e-9;
 constexpr char kMagic[8] = {'S', 'P', 'V', 'T', 'A', 'B', '0', '1'};
 
 // Where tables are kept between processes: $SENSEPATH_CACHE_DIR, else $XDG_CACHE_HOME/sensepath,
@@ -93,14 +97,14 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
   const double c = config.cell, e = config.extent;
   n_ = static_cast<int>(std::ceil(2.0 * e / c));
   inv_cell_ = 1.0 / c;
-  ds_ = config.step_rad * config.turn_radius;
+  ds_ = config.step_rad;
   reach_ = sensor.reach();
   if (!file.empty() && Load(file, key)) {
     loaded_ = true;
     build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return;
   }
-  const TreeGeometry g(config.turn_radius, config.step_rad,
+  const TreeGeometry g(1.0, config.step_rad,
                        config.pruned ? TreeShape::kPruned : TreeShape::kFull);
   const Move mv[3] = {Move::kLeft, Move::kRight, Move::kStraight};
   constexpr int kL = 0, kR = 1, kS = 2;
@@ -164,7 +168,7 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
   const int lo0 = std::max(0, cell_of(-box0)), hi0 = std::min(n_ - 1, cell_of(box0));
   for (int iy = lo0; iy <= hi0; ++iy)
     for (int ix = lo0; ix <= hi0; ++ix)
-      if (sensor.Contains({centre(ix), centre(iy)}, pad))
+      if (sensor.Contains({centre(ix), centre(iy)}, pad + kFootprintSlack))
         for (int s = 0; s < states; ++s) mark(s, ix, iy, 0, current);
 
   // Sensing along a step: level 1 also wherever an allowed first step sweeps the footprint.
@@ -176,8 +180,8 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
       std::vector<std::pair<int, int>> swept;
       for (int iy = lo; iy <= hi; ++iy)
         for (int ix = lo; ix <= hi; ++ix)
-          if (FirstSensing(Pose{}, ToSegmentKind(mv[m]), ds_, config.turn_radius, sensor,
-                           {centre(ix), centre(iy)}, pad))
+          if (FirstSensing(Pose{}, ToSegmentKind(mv[m]), ds_, 1.0, sensor,
+                           {centre(ix), centre(iy)}, pad + kFootprintSlack))
             swept.push_back({ix, iy});
       for (int s = 0; s < states; ++s)
         if (!config.pruned || g.Allowed(mv[m], mv[reps[s].first], mv[reps[s].second]))
@@ -186,7 +190,7 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
   }
 
   // Child frames in the parent's body frame: position c_m, heading change theta_m (§3.2.1).
-  const double chord = 2.0 * config.turn_radius * std::sin(config.step_rad / 2.0);
+  const double chord = 2.0 * std::sin(config.step_rad / 2.0);
   struct Xf { double cx, cy, cos_t, sin_t; };
   const Xf xf[3] = {
       {chord * std::cos(config.step_rad / 2), chord * std::sin(config.step_rad / 2),
@@ -245,15 +249,18 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
 std::shared_ptr<const SensingTable> SensingTable::For(const TreeModel& model, double cell,
                                                       double extent) {
   Config config;
-  config.turn_radius = model.geometry().turn_radius();
   config.step_rad = model.geometry().dpsi();
   config.pruned = model.geometry().pruned();
   config.rule = model.rule();
   config.cell = cell;
   config.extent = extent;
   std::ostringstream key;
-  key << "v1 " << std::hexfloat << config.turn_radius << ' ' << config.step_rad << ' ' << config.pruned
+  key << "v1 " << std::hexfloat << config.step_rad << ' ' << config.pruned
       << ' ' << static_cast<int>(config.rule) << ' ' << cell << ' ' << extent;
+  // The footprint to 10 digits: the same footprint scaled into the search frame from another
+  // scale differs in its last bits, and must find the same table (the build's 1e-9 slack
+  // covers the difference).
+  key << std::defaultfloat << std::setprecision(10);
   for (const auto& v : model.scenario().sensor.vertices()) key << ' ' << v.x() << ',' << v.y();
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const SensingTable>> cache;

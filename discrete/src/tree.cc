@@ -63,49 +63,77 @@ Frame TreeGeometry::Child(const Frame& f, Move m) const {
   }
 }
 
-Pose TreeGeometry::Child(const Pose& p, Move m) const {
-  switch (m) {
-    case Move::kLeft: {
-      const double mid = p.heading + dpsi_ / 2.0;
-      return {p.x + chord_ * std::cos(mid), p.y + chord_ * std::sin(mid), WrapTwoPi(p.heading + dpsi_)};
+namespace {
+
+// The scenario in the search frame (see tree.h): the start at the origin heading +x, lengths
+// in turn radii, mirrored when the first target off the heading line lies to the right (within
+// 1e-9 R_t, far above the rounding of the transform). The sensor is mirrored with the world,
+// so the two problems are the same problem; symmetric sensors (the thesis's) are unchanged.
+Scenario SearchFrame(const Scenario& s, bool* mirrored) {
+  const double inv = 1.0 / s.vehicle.turn_radius;
+  const double c = std::cos(s.start.heading), sn = std::sin(s.start.heading);
+  std::vector<Eigen::Vector2d> body;
+  for (const Eigen::Vector2d& t : s.targets)
+    body.push_back(RotateToBody(c, sn, t.x() - s.start.x, t.y() - s.start.y) * inv);
+  *mirrored = false;
+  for (const Eigen::Vector2d& b : body)
+    if (std::abs(b.y()) > 1e-9) {
+      *mirrored = b.y() < 0;
+      break;
     }
-    case Move::kRight: {
-      const double mid = p.heading - dpsi_ / 2.0;
-      return {p.x + chord_ * std::cos(mid), p.y + chord_ * std::sin(mid), WrapTwoPi(p.heading - dpsi_)};
-    }
-    default:
-      return {p.x + ds_ * std::cos(p.heading), p.y + ds_ * std::sin(p.heading), p.heading};
+  const double flip = *mirrored ? -1.0 : 1.0;
+  Scenario local = s;
+  local.start = Pose{};
+  local.vehicle.turn_radius = 1.0;
+  local.vehicle.speed = s.vehicle.speed * inv;
+  local.targets.clear();
+  for (const Eigen::Vector2d& b : body) local.targets.push_back({b.x(), flip * b.y()});
+  for (double& r : local.regions) r *= inv;
+  const Footprint& f = s.sensor;
+  if (f.is_disk()) {
+    local.sensor = Footprint::Disk(f.radius() * inv);
+  } else if (f.is_rectangle()) {
+    local.sensor = Footprint::Rectangle(f.along_track() * inv, f.cross_track() * inv);
+  } else {
+    std::vector<Eigen::Vector2d> v;
+    for (const Eigen::Vector2d& p : f.vertices()) v.push_back({p.x() * inv, flip * p.y() * inv});
+    local.sensor = Footprint::Polygon(std::move(v));
   }
+  return local;
 }
 
-TargetMask SenseAt(const Scenario& scenario, const Pose& pose, TargetMask mask) {
-  for (size_t i = 0; i < scenario.targets.size(); ++i) {
-    const TargetMask bit = TargetMask{1} << i;
-    if (!(mask & bit) && scenario.sensor.Contains(pose.ToBody(scenario.targets[i]))) mask |= bit;
-  }
-  return mask;
+Move Mirror(Move m) {
+  return m == Move::kLeft ? Move::kRight : m == Move::kRight ? Move::kLeft : m;
 }
 
-TargetMask SenseAlong(const Scenario& scenario, const TreeGeometry& g, const Pose& from, Move m,
-                      TargetMask mask) {
-  for (size_t i = 0; i < scenario.targets.size(); ++i) {
+}  // namespace
+
+TargetMask TreeModel::SenseAlong(const Frame& from, Move m, TargetMask mask) const {
+  const Pose pose = from.ToPose();
+  for (size_t i = 0; i < local_.targets.size(); ++i) {
     const TargetMask bit = TargetMask{1} << i;
-    if (!(mask & bit) && FirstSensing(from, ToSegmentKind(m), g.ds(), g.turn_radius(),
-                                      scenario.sensor, scenario.targets[i], 0.0))
+    if (!(mask & bit) && FirstSensing(pose, ToSegmentKind(m), geometry_.ds(), 1.0, local_.sensor,
+                                      local_.targets[i], 0.0))
       mask |= bit;
   }
   return mask;
 }
 
 TreeModel::TreeModel(const Scenario& scenario, double step_rad, TreeShape shape, SensingRule rule)
-    : scenario_(&scenario),
-      geometry_(scenario.vehicle.turn_radius, step_rad, shape),
+    : start_(scenario.start),
+      turn_radius_(scenario.vehicle.turn_radius),
+      local_(SearchFrame(scenario, &mirrored_)),
+      geometry_(1.0, step_rad, shape),
       rule_(rule),
       all_(AllTargets(scenario.targets.size())),
-      rectangle_(scenario.sensor.is_rectangle()),
-      half_along_(scenario.sensor.is_rectangle() ? scenario.sensor.along_track() / 2.0 : 0.0),
-      half_cross_(scenario.sensor.is_rectangle() ? scenario.sensor.cross_track() / 2.0 : 0.0) {
-  for (const Eigen::Vector2d& t : scenario.targets) {
+      rectangle_(local_.sensor.is_rectangle()),
+      half_along_(local_.sensor.is_rectangle() ? local_.sensor.along_track() / 2.0 : 0.0),
+      half_cross_(local_.sensor.is_rectangle() ? local_.sensor.cross_track() / 2.0 : 0.0) {
+  if (!(step_rad > 0.0 && step_rad <= kMaxStepRad))
+    throw InputError("step must be in (0, " + std::to_string(kMaxStepRad) +
+                     "] rad (at most a quarter turn) for the discrete-step tree, not " +
+                     std::to_string(step_rad));
+  for (const Eigen::Vector2d& t : local_.targets) {
     tx_.push_back(t.x());
     ty_.push_back(t.y());
   }
@@ -116,10 +144,9 @@ TargetMask TreeModel::SenseAtFrame(const Frame& f, TargetMask mask) const {
   for (size_t i = 0; i < n; ++i) {
     const TargetMask bit = TargetMask{1} << i;
     if (mask & bit) continue;
-    const double dx = tx_[i] - f.x, dy = ty_[i] - f.y;
-    const double bx = f.c * dx + f.s * dy, by = -f.s * dx + f.c * dy;
-    const bool inside = rectangle_ ? std::abs(bx) <= half_along_ && std::abs(by) <= half_cross_
-                                   : scenario_->sensor.Contains({bx, by});
+    const Eigen::Vector2d b = RotateToBody(f.c, f.s, tx_[i] - f.x, ty_[i] - f.y);
+    const bool inside = rectangle_ ? std::abs(b.x()) <= half_along_ && std::abs(b.y()) <= half_cross_
+                                   : local_.sensor.Contains(b);
     if (inside) mask |= bit;
   }
   return mask;
@@ -127,7 +154,7 @@ TargetMask TreeModel::SenseAtFrame(const Frame& f, TargetMask mask) const {
 
 NodeState TreeModel::Root() const {
   NodeState n;
-  n.frame = Frame::FromPose(scenario_->start);
+  n.frame = Frame{};
   n.sensed = SenseAtFrame(n.frame, 0);
   return n;
 }
@@ -136,7 +163,7 @@ NodeState TreeModel::Step(const NodeState& n, Move m) const {
   NodeState c;
   c.frame = geometry_.Child(n.frame, m);
   c.sensed = rule_ == SensingRule::kAlong
-                 ? SenseAlong(*scenario_, geometry_, n.frame.ToPose(), m, n.sensed)
+                 ? SenseAlong(n.frame, m, n.sensed)
                  : SenseAtFrame(c.frame, n.sensed);
   c.last = m;
   c.before = n.last;
@@ -144,9 +171,10 @@ NodeState TreeModel::Step(const NodeState& n, Move m) const {
   return c;
 }
 
-Path MovesToPath(const TreeModel& model, const std::vector<Move>& moves) {
-  Path path(model.scenario().start, model.geometry().turn_radius());
-  for (Move m : moves) path.Append(ToSegmentKind(m), model.ds());
+Path TreeModel::ToPath(const std::vector<Move>& moves) const {
+  Path path(start_, turn_radius_);
+  const double ds = geometry_.ds() * turn_radius_;
+  for (Move m : moves) path.Append(ToSegmentKind(mirrored_ ? Mirror(m) : m), ds);
   return path;
 }
 

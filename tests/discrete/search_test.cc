@@ -1,6 +1,6 @@
-// Acceptance tests of issue 5 for the searchers: every planner's path re-flown, optimal against
-// exhaustive enumeration of the tree, the tabulated heuristic against exhaustive one-target
-// distances, converged LRTA* against optimal, limits, determinism.
+// The searchers: every planner's path re-flown, optimal against exhaustive enumeration of the
+// tree, the tabulated heuristic against exhaustive one-target distances, converged LRTA* against
+// optimal, limits, determinism.
 
 #include <gtest/gtest.h>
 
@@ -117,7 +117,7 @@ TEST(DiscreteSearch, OptimalEqualsExhaustiveEnumeration) {
   for (const Tree& t : {Tree{0.7, "full", "nodes"}, Tree{0.5, "pruned", "nodes"},
                         Tree{0.7, "full", "along"}}) {
     const auto optimal = registry.Create(
-        "optimal", {{"tree", t.shape}, {"sensing", t.sensing}, {"table_cell", "20"}});
+        "optimal", {{"tree", t.shape}, {"sensing", t.sensing}, {"table_cell", "0.012"}});
     int compared = 0;
     for (const Scenario& s : NearScenarios(60, 3, 5, 3500)) {
       const TreeModel model(s, t.step, TreeShapeFromString(t.shape), SensingRuleFromString(t.sensing));
@@ -138,12 +138,14 @@ TEST(DiscreteSearch, OptimalEqualsExhaustiveEnumeration) {
 TEST(DiscreteSearch, TabulatedHeuristicNeverExceedsExhaustiveOneTargetSteps) {
   // Single targets in the body frame of a vehicle at the origin, every look-back state.
   for (double step : {0.5, 0.3}) {
-    // Built here, never read from the disk cache, so the test checks this build's code.
+    // Built here, never read from the disk cache, so the test checks this build's code. The
+    // tree's unit is the turn radius: the thesis footprint in turn radii, 20 ft cells.
     SensingTable::Config config;
     config.step_rad = step;
     config.pruned = true;
-    config.cell = 20.0;
-    const auto table = std::make_unique<SensingTable>(config, Footprint::Thesis());
+    config.cell = 20.0 / 1700.0;
+    const auto table =
+        std::make_unique<SensingTable>(config, Footprint::Rectangle(820.0 / 1700, 2000.0 / 1700));
     std::mt19937_64 rng(9);
     std::uniform_real_distribution<double> u(-2500, 2500);
     int exact = 0, total = 0;
@@ -170,7 +172,7 @@ TEST(DiscreteSearch, TabulatedHeuristicNeverExceedsExhaustiveOneTargetSteps) {
               if (model.Allowed(n, m)) dfs(model.Step(n, m));
           };
           dfs(root);
-          const Eigen::Vector2d q = root.frame.ToBody(one.targets[0]);
+          const Eigen::Vector2d q = root.frame.ToBody(model.scenario().targets[0]);
           const int h = table->Steps(table->StateIndex(last, before), q.x(), q.y());
           if (best < 0) continue;  // deeper than the enumeration: nothing to compare
           EXPECT_LE(h, best) << "q " << q.transpose() << " step " << step;
@@ -187,9 +189,9 @@ TEST(DiscreteSearch, TabulatedHeuristicNeverExceedsExhaustiveOneTargetSteps) {
 TEST(DiscreteSearch, ConvergedLrtaWithAdmissibleHeuristicEqualsOptimal) {
   const PlannerRegistry registry = Registry();
   const double step = 0.4706;  // full tree, quick to converge
-  const auto optimal = registry.Create("optimal", {{"table_cell", "20"}});
+  const auto optimal = registry.Create("optimal", {{"table_cell", "0.012"}});
   const auto lrta_near = registry.Create("lrta", {{"heuristic", "near"}});
-  const auto lrta_table = registry.Create("lrta", {{"heuristic", "table"}, {"table_cell", "20"}});
+  const auto lrta_table = registry.Create("lrta", {{"heuristic", "table"}, {"table_cell", "0.012"}});
   const auto lrta_clean = registry.Create("lrta", {{"heuristic", "far"}, {"clean_tree", "true"}});
   const auto lrta_listing = registry.Create("lrta", {{"heuristic", "listing"}, {"cull", "listing"}});
   int listing_longer = 0, listing_extra = 0, n = 0;
@@ -296,18 +298,26 @@ TEST(DiscreteSearch, PotentialMultiHandlesTheDegenerateFieldsAndTheStepCap) {
 
 TEST(DiscreteSearch, InitialHeuristicsOfTheProseAndTheListing) {
   // Vehicle at the origin heading +x; N = (3000, 0) nearest, F = (3000, 4000) farthest from N.
+  // The estimates are in the tree's unit, turn radii (1700 ft); dS = 300 ft.
   Scenario s;
   s.targets = {{3000, 0}, {3000, 4000}};
   const TreeModel model(s, 300.0 / 1700.0, TreeShape::kAuto, SensingRule::kNodes);
   const Frame f = model.Root().frame;
-  const double ds = model.ds();
-  EXPECT_NEAR(InitialHeuristicFeet(InitialHeuristic::kFar, model, f, 0), 5000 - 1000, 1e-9);
-  EXPECT_NEAR(InitialHeuristicFeet(InitialHeuristic::kNear, model, f, 0),
-              (3000 - 1000 - ds) + (4000 - 2000 - 2 * ds), 1e-9);
-  EXPECT_NEAR(InitialHeuristicFeet(InitialHeuristic::kListing, model, f, 0),
-              (5000 - 1000 - ds) + (4000 - 2000 - 2 * ds), 1e-9);
-  EXPECT_NEAR(InitialHeuristicFeet(InitialHeuristic::kNear, model, f, 1), 5000 - 1000, 1e-9);
-  EXPECT_EQ(InitialHeuristicFeet(InitialHeuristic::kNear, model, f, 3), 0);
+  const double ft = 1.0 / 1700.0, ds = 300 * ft;
+  const InitialHeuristicEvaluator far(InitialHeuristic::kFar, model),
+      near(InitialHeuristic::kNear, model), listing(InitialHeuristic::kListing, model);
+  EXPECT_NEAR(far(f, 0), (5000 - 1000) * ft, 1e-12);
+  EXPECT_NEAR(near(f, 0), (3000 - 1000) * ft - ds + (4000 - 2000) * ft - 2 * ds, 1e-12);
+  EXPECT_NEAR(listing(f, 0), (5000 - 1000) * ft - ds + (4000 - 2000) * ft - 2 * ds, 1e-12);
+  EXPECT_NEAR(near(f, 1), (5000 - 1000) * ft, 1e-12);
+  EXPECT_NEAR(listing(f, 1), (5000 - 1000) * ft, 1e-12);
+  EXPECT_EQ(near(f, 3), 0);
+  // Away from the root: at (3000, 2000) heading +y both targets are 2000 ft away, N is the
+  // first of them; the clipped terms vanish below one sensor half-width plus dS.
+  const Frame g = Frame::FromPose({3000 * ft, 2000 * ft, 1.5707963267948966});
+  EXPECT_NEAR(far(g, 0), (2000 - 1000) * ft, 1e-12);
+  EXPECT_NEAR(near(g, 0), (2000 - 1000) * ft - ds + (4000 - 2000) * ft - 2 * ds, 1e-12);
+  EXPECT_NEAR(near(Frame::FromPose({3000 * ft, 500 * ft, 0.0}), 2), 0.0, 1e-12);
 }
 
 }  // namespace

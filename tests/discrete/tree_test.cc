@@ -23,7 +23,7 @@ TEST(TreeGeometry, ChildrenLieOnTheExactArcs) {
         const double cx = p.x - sg * 1700 * std::sin(p.heading);
         const double cy = p.y + sg * 1700 * std::cos(p.heading);
         const double h = p.heading + sg * step_rad;
-        const Pose c = g.Child(p, m);
+        const Pose c = g.Child(Frame::FromPose(p), m).ToPose();
         EXPECT_NEAR(c.x, cx + sg * 1700 * std::sin(h), 1e-8);
         EXPECT_NEAR(c.y, cy - sg * 1700 * std::cos(h), 1e-8);
         EXPECT_NEAR(std::remainder(c.heading - h, kTwoPi), 0, 1e-12);
@@ -35,10 +35,31 @@ TEST(TreeGeometry, ChildrenLieOnTheExactArcs) {
         EXPECT_NEAR(a.x, c.x, 1e-8);
         EXPECT_NEAR(a.y, c.y, 1e-8);
       }
-      const Pose s = g.Child(p, Move::kStraight);
+      const Pose s = g.Child(Frame::FromPose(p), Move::kStraight).ToPose();
       EXPECT_NEAR(s.x, p.x + g.ds() * std::cos(p.heading), 1e-9);
-      EXPECT_NEAR(s.heading, p.heading, 0);
+      EXPECT_NEAR(s.y, p.y + g.ds() * std::sin(p.heading), 1e-9);
+      EXPECT_NEAR(std::remainder(s.heading - p.heading, kTwoPi), 0, 1e-12);
     }
+  }
+}
+
+TEST(TreeGeometry, LongChainsOfChildrenStayOnTheFlownPath) {
+  // The planners step Frame to Frame for hundreds of steps without trigonometry; the chain must
+  // stay where flying the same moves on core's path ends.
+  std::mt19937_64 rng(12);
+  for (double step_rad : {0.1765, 0.4706}) {
+    const TreeGeometry g(1.0, step_rad, TreeShape::kFull);
+    Frame f = Frame::FromPose({0.0, 0.0, 0.7});
+    Path flown({0.0, 0.0, 0.7}, 1.0);
+    for (int k = 0; k < 2000; ++k) {
+      const Move m = static_cast<Move>(rng() % 3);
+      f = g.Child(f, m);
+      flown.Append(ToSegmentKind(m), g.ds());
+    }
+    const Pose end = flown.end(), got = f.ToPose();
+    EXPECT_NEAR(got.x, end.x, 1e-9) << step_rad;
+    EXPECT_NEAR(got.y, end.y, 1e-9) << step_rad;
+    EXPECT_NEAR(std::remainder(got.heading - end.heading, kTwoPi), 0, 1e-10) << step_rad;
   }
 }
 

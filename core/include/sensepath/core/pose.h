@@ -6,6 +6,13 @@
 
 namespace sensepath {
 
+/// The rotation of §3.1.3 from a world offset (dx, dy) to the body frame of a vehicle whose
+/// heading has cosine c and sine s (x forward along track, y to the left). The one
+/// implementation: Pose::ToBody and the discrete tree's frames call it.
+inline Eigen::Vector2d RotateToBody(double c, double s, double dx, double dy) {
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
 struct Pose {
   double x = 0.0;
   double y = 0.0;
@@ -15,9 +22,7 @@ struct Pose {
 
   /// World point -> body frame (x forward along track, y to the left), the rotation of §3.1.3.
   Eigen::Vector2d ToBody(const Eigen::Vector2d& world) const {
-    const double c = std::cos(heading), s = std::sin(heading);
-    const double dx = world.x() - x, dy = world.y() - y;
-    return {c * dx + s * dy, -s * dx + c * dy};
+    return RotateToBody(std::cos(heading), std::sin(heading), world.x() - x, world.y() - y);
   }
   /// Body-frame point -> world.
   Eigen::Vector2d ToWorld(const Eigen::Vector2d& body) const {

@@ -9,8 +9,9 @@
 // max_local_paths (local paths in all); every draw comes from the seeded generator.
 //
 // Random points are drawn uniformly from `region`: "targets" = the targets' bounding box grown
-// by region_margin on every side; "local" = the disc of radius local_radius about the branching
-// node.
+// by region_margin sensor widths (y_sensor of §3.5.1) on every side; "local" = the disc of
+// radius local_radius turn radii about the branching node. Both are drawn in the tree's search
+// frame (tree.h), so the draws follow the scenario when it is moved, rotated, mirrored or scaled.
 
 #include <string>
 
@@ -27,8 +28,8 @@ struct BranchOptions {
   double branch_probability = 0.3;  ///< chance of branching at each node of a path
   int points = 4;                   ///< random points per branching
   std::string region = "targets";   ///< targets | local
-  double region_margin = 1000.0;    ///< "targets": growth of the bounding box, scenario units
-  double local_radius = 5100.0;     ///< "local": disc radius, scenario units (3 R_t)
+  double region_margin = 0.5;       ///< "targets": growth of the bounding box, sensor widths
+  double local_radius = 3.0;        ///< "local": disc radius, turn radii
   int max_branch_depth = 3;         ///< nested branchings
   int max_local_paths = 2000;       ///< local paths in all
   int local_max_steps = 60;         ///< steps of one local path

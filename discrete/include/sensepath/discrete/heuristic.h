@@ -1,11 +1,11 @@
 #pragma once
-// Initial heuristics of the LRTA* tree search (thesis §3.5.1): estimates, in feet (scenario
-// units), of the distance still to fly from a node to sense its unsensed targets.
+// Initial heuristics of the LRTA* tree search (thesis §3.5.1): estimates of the distance still
+// to fly from a node to sense its unsensed targets, in the tree's unit (turn radii, tree.h).
 //
 //  - kFar     (first prose variant):  h = max_i |d_i| - 0.5 y_sensor.
 //  - kNear    (second prose variant): h = min_i |d_i| + max_j |t_j| - 1.5 y_sensor - 3 dS, the
 //             two terms each clipped at zero (a = |d_N| - 0.5 y - dS, b = |t_F| - y - 2 dS).
-//  - kListing (Appendix A as restored, NOTES.md §2.1): the first term is the distance to the
+//  - kListing (Appendix A, as the listing computes it): the first term is the distance to the
 //             target F farthest from the nearest target N, not to N: h = |VF| + |NF| - ...;
 //             it can overestimate (when sensing N first is best), so it is not admissible.
 //
@@ -29,15 +29,12 @@ InitialHeuristic InitialHeuristicFromString(const std::string& name);  // far|ne
 /// (which keeps the estimates below the truth).
 double SensorWidth(const Footprint& sensor);
 
-/// The estimate of `kind` (not kTable) at a node at `frame` with `sensed` targets, in feet.
-double InitialHeuristicFeet(InitialHeuristic kind, const TreeModel& model, const Frame& frame,
-                            TargetMask sensed);
-
-/// The same estimates with the target-to-target distances computed once per scenario (the
-/// form the searches use; InitialHeuristicFeet is its plain reference).
+/// The estimates of `kind` (not kTable), with the target-to-target distances computed once
+/// per scenario.
 class InitialHeuristicEvaluator {
  public:
   InitialHeuristicEvaluator(InitialHeuristic kind, const TreeModel& model);
+  /// The estimate at a node at `frame` with `sensed` targets.
   double operator()(const Frame& frame, TargetMask sensed) const;
 
  private:

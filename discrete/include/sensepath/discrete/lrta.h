@@ -17,8 +17,9 @@
 //    (a chain of running minima over children L, R, S; one uniform draw per move);
 //  - lrta stops when a whole trial changed no heuristic (delta h = 0, §3.5.4), nilrta also
 //    after run_limit trials without a shorter path.
-// Heuristics are whole feet (the listing's unsigned ints), dS is floor(dS) in that unit.
-// A root that becomes a dead end ends the search (the listing would spin: NOTES.md §2.4).
+// Heuristics are whole units of R_t / 1700 (the listing's unsigned whole feet at its
+// R_t = 1700 ft; the same at any scale), dS truncated to that unit. A root that becomes a dead
+// end ends the search (the listing would spin until its cap instead).
 // Tree cleaning (§3.5.5, clean_tree): after each improvement every node deeper than the new
 // bestcount loses its children and, unless it senses everything, gets h = infinity.
 
@@ -40,7 +41,7 @@ struct LrtaOptions {
   int max_depth = 500;               ///< depth bound when the seed path fails
   bool clean_tree = false;           ///< §3.5.5
   bool special_case = true;          ///< seed path: §3.1.4 rule
-  double table_cell = 8.0;           ///< heuristic=table: raster cell (scenario units)
+  double table_cell = 0.005;         ///< heuristic=table: raster cell, turn radii
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -33,8 +33,8 @@ namespace sensepath::discrete {
 struct OptimalOptions {
   std::string sensing = "nodes";  ///< nodes | along
   std::string tree = "auto";      ///< auto | pruned | full
-  double table_cell = 8.0;        ///< SensingTable raster cell, scenario units
-  double table_extent = 7000.0;   ///< SensingTable half-width, scenario units
+  double table_cell = 0.005;      ///< SensingTable raster cell, turn radii
+  double table_extent = 4.0;      ///< SensingTable half-width, turn radii
   bool order_bound = true;        ///< add the Held-Karp order term to the heuristic
   bool special_case = true;       ///< seed path: §3.1.4 rule
   int max_depth = 500;            ///< depth bound when the seed path fails

@@ -24,6 +24,7 @@
 // (each step moves the vehicle at most dS). Built once per configuration (step, turn radius,
 // footprint, sensing rule, tree shape, raster) and cached in memory for the process.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -36,14 +37,18 @@ namespace sensepath::discrete {
 
 class SensingTable {
  public:
+  /// Lengths in turn radii (the tree's search frame, tree.h), so one table serves a
+  /// configuration at every scale.
+  static constexpr double kDefaultExtent = 4.0;
   struct Config {
-    double turn_radius = 1700;
     double step_rad = 0.235;
     bool pruned = true;
     SensingRule rule = SensingRule::kNodes;
-    double cell = 8.0;        ///< raster cell side, scenario units
-    double extent = 7000.0;   ///< raster covers [-extent, extent]^2 of the body frame
+    double cell = 0.005;  ///< raster cell side (8.5 ft at R_t = 1700 ft)
+    double extent = kDefaultExtent;  ///< raster covers [-extent, extent]^2 of the body frame
   };
+  /// The largest raster side in cells (4 look-back states of 4096^2 one-byte cells: 64 MB).
+  static constexpr int kMaxCellsPerSide = 4096;
 
   /// Builds the table (about 1 s for the default raster), or reads it from `file` when that
   /// holds a table saved under the same `key`; a built table is saved there (if `file` is set).
@@ -54,7 +59,7 @@ class SensingTable {
   /// are also kept on disk between processes in $SENSEPATH_CACHE_DIR (else
   /// $XDG_CACHE_HOME/sensepath, else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off: memory only).
   static std::shared_ptr<const SensingTable> For(const TreeModel& model, double cell,
-                                                 double extent = 7000.0);
+                                                 double extent = kDefaultExtent);
 
   /// Code of the look-back state (last, before) for Steps(); kNone counts as straight. With a
   /// footprint symmetric about the body x axis the table stores only the states whose last turn
@@ -76,6 +81,22 @@ class SensingTable {
     const double exit = 2.0 * config_.extent - r - reach_;
     const int exit_steps = exit <= 0 ? 0 : static_cast<int>(std::ceil(exit / ds_ - 1e-9));
     return std::min(level, exit_steps);
+  }
+
+  /// The table bound of a node of `model`'s tree: Steps() of each unsensed target i into
+  /// steps[i] (sensed targets' entries untouched), returning their max (0 when all are sensed).
+  /// The one-target term of optimal's heuristic and lrta's heuristic=table.
+  int TargetSteps(const TreeModel& model, const NodeState& node, int* steps) const {
+    const int state = StateIndex(node.last, node.before);
+    const auto& targets = model.scenario().targets;
+    int most = 0;
+    for (int i = 0; i < model.target_count(); ++i) {
+      if (node.sensed & (TargetMask{1} << i)) continue;
+      const Eigen::Vector2d q = node.frame.ToBody(targets[i]);
+      steps[i] = Steps(state, q.x(), q.y());
+      most = std::max(most, steps[i]);
+    }
+    return most;
   }
 
   /// ceil((r - reach) / dS), the Euclidean bound.

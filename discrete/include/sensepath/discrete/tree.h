@@ -3,6 +3,12 @@
 // turn left, turn right (both at the turn radius) or fly straight, each step of arc length dS,
 // heading change dpsi = dS / R_t. With small steps the tree is pruned (§3.5.2, Fig. 3.18): after
 // a turn the opposite turn is forbidden for two steps (the two-step look-back).
+//
+// Every search runs in the start pose's frame with the turn radius as the unit of length: the
+// start at the origin heading +x, R_t = 1, and mirrored (y -> -y, left and right swapped) when
+// the first target off the heading line lies to the right. A scenario that is scaled, moved,
+// rotated or mirrored therefore gives the same search, the same seeded draws and the same
+// (mirrored) path; TreeModel::ToPath maps the moves back to the scenario's frame.
 
 #include <cstdint>
 #include <string>
@@ -25,6 +31,11 @@ enum class SensingRule {
 /// Below this heading change the pruned tree is used (§4.1.1: the full tree from 0.47 rad up;
 /// the listing's STEP_TRANS = 800 ft at R_t = 1700 ft).
 inline constexpr double kPrunedBelowRad = 800.0 / 1700.0;
+/// The largest heading change per step a tree is built with: a quarter turn. Beyond it a turn
+/// step jumps most of a turn circle's diameter, the tree cannot follow a target it passes and
+/// the greedy seed path of the searches circles without sensing (§3.1.4), so a search would
+/// only exhaust its budget.
+inline constexpr double kMaxStepRad = 1.5707963267948966;
 
 TreeShape TreeShapeFromString(const std::string& name);        // "auto" | "pruned" | "full"
 SensingRule SensingRuleFromString(const std::string& name);    // "nodes" | "along"
@@ -38,10 +49,7 @@ struct Frame {
   static Frame FromPose(const Pose& p);
   Pose ToPose() const;
   /// World point -> body frame (§3.1.3: x along track, y to the left).
-  Eigen::Vector2d ToBody(const Eigen::Vector2d& w) const {
-    const double dx = w.x() - x, dy = w.y() - y;
-    return {c * dx + s * dy, -s * dx + c * dy};
-  }
+  Eigen::Vector2d ToBody(const Eigen::Vector2d& w) const { return RotateToBody(c, s, w.x() - x, w.y() - y); }
 };
 
 /// Fixed-step geometry, with the trigonometry of the step computed once.
@@ -54,10 +62,9 @@ class TreeGeometry {
   double ds() const { return ds_; }
   bool pruned() const { return pruned_; }
 
-  /// Child pose (§3.2.1): a turn moves along the chord sqrt(2 R^2 (1 - cos dpsi)) at the mean
-  /// heading psi +- dpsi/2; straight moves dS along psi.
-  Pose Child(const Pose& p, Move m) const;
-  /// The same child on a Frame: no trigonometry, only the precomputed step rotation.
+  /// Child of the node at `f` (§3.2.1): a turn moves along the chord sqrt(2 R^2 (1 - cos dpsi))
+  /// at the mean heading psi +- dpsi/2; straight moves dS along psi. No trigonometry, only the
+  /// precomputed step rotation.
   Frame Child(const Frame& f, Move m) const;
 
   /// Whether `m` may follow a node reached by `last`, whose parent was reached by `before`
@@ -81,11 +88,6 @@ using TargetMask = uint64_t;
 
 inline TargetMask AllTargets(size_t n) { return n >= 64 ? ~TargetMask{0} : (TargetMask{1} << n) - 1; }
 
-/// Targets inside the footprint at `pose` (the rule of §3.1.3), or'ed into `mask`.
-TargetMask SenseAt(const Scenario& scenario, const Pose& pose, TargetMask mask);
-/// Targets sensed anywhere along the step from `from` by move `m` (rule kAlong), or'ed in.
-TargetMask SenseAlong(const Scenario& scenario, const TreeGeometry& geometry, const Pose& from,
-                      Move m, TargetMask mask);
 
 /// The state a node of the tree carries: where it is, the two moves that led to it (for the
 /// look-back) and which targets have been sensed on the way (§3.5.3).
@@ -99,12 +101,17 @@ struct NodeState {
 
 /// The path tree of one scenario: its geometry plus the sensing rule. Every discrete searcher
 /// (greedy walks, random branching, LRTA*, the exact search) steps through the tree with this
-/// one class, so they all search exactly the same tree.
+/// one class, so they all search exactly the same tree. The tree lives in the search frame
+/// (see the top of this file): scenario(), frames, distances and ds() are in turn radii there.
 class TreeModel {
  public:
+  /// Throws InputError when step_rad is not in (0, kMaxStepRad].
   TreeModel(const Scenario& scenario, double step_rad, TreeShape shape, SensingRule rule);
 
-  const Scenario& scenario() const { return *scenario_; }
+  /// The scenario in the search frame: start at the origin heading +x, turn radius 1.
+  const Scenario& scenario() const { return local_; }
+  /// Whether the search frame is the mirror image of the scenario's.
+  bool mirrored() const { return mirrored_; }
   const TreeGeometry& geometry() const { return geometry_; }
   SensingRule rule() const { return rule_; }
   TargetMask all() const { return all_; }
@@ -118,9 +125,18 @@ class TreeModel {
   NodeState Step(const NodeState& n, Move m) const;
   /// Targets inside the footprint at `f`, or'ed into `mask` (the rule of §3.1.3).
   TargetMask SenseAtFrame(const Frame& f, TargetMask mask) const;
+  /// Replays `moves` from the root and returns the path in the scenario's own frame and unit
+  /// (merged segments).
+  Path ToPath(const std::vector<Move>& moves) const;
 
  private:
-  const Scenario* scenario_;
+  /// Targets sensed anywhere along the step from `from` by move `m` (rule kAlong), or'ed in.
+  TargetMask SenseAlong(const Frame& from, Move m, TargetMask mask) const;
+
+  Pose start_;            ///< the scenario's own start pose
+  double turn_radius_;    ///< the scenario's own turn radius
+  bool mirrored_;
+  Scenario local_;
   TreeGeometry geometry_;
   SensingRule rule_;
   TargetMask all_;
@@ -128,8 +144,5 @@ class TreeModel {
   bool rectangle_;
   double half_along_, half_cross_;
 };
-
-/// Replays `moves` from the root and returns the path (merged segments).
-Path MovesToPath(const TreeModel& model, const std::vector<Move>& moves);
 
 }  // namespace sensepath::discrete

@@ -19,7 +19,7 @@ target_compile_definitions(core_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURC
 
 sensepath_add_test(discrete_test
   SOURCES discrete/tree_test.cc discrete/potential_single_test.cc discrete/search_test.cc
-          discrete/invariance_test.cc
+          discrete/invariance_test.cc discrete/budget_test.cc
   LIBS sensepath::discrete sensepath_test_support)
 
 sensepath_add_test(experiments_test

@@ -8,6 +8,7 @@
 #include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_multi.h"
 #include "sensepath/discrete/potential_single.h"
+#include "stops.h"
 
 namespace sensepath::discrete {
 
@@ -65,23 +66,21 @@ class Brancher {
 
   // Algorithm 2 from `start`, whose path from the root is `prefix`.
   void Branch(const NodeState& start, std::vector<Move>& prefix, int depth) {
-    if (stopped_) return;
+    if (stopped_ || (stopped_ = budget_.TimeUp())) return;
     // Line 1: the potential path from here, cut when it is no shorter than the best.
     std::vector<Move> moves;
-    std::vector<NodeState> nodes{start};
+    std::vector<NodeState> nodes;  // nodes[k]: where move k starts; then the end
     NodeState n = start;
     const int cap = std::min(o_.max_steps, best_steps_ - 1 - static_cast<int>(prefix.size()));
-    int degenerate = 0;
-    for (int k = 0; k < cap && n.sensed != model_.all(); ++k) {
-      bool deg = false;
-      const Move m = o_.field == "multi" ? MultiSourceMove(model_, n, o_.special_case, &deg)
-                                         : GreedyMove(model_, n, model_.scenario().targets[NearestUnsensed(model_, n)],
-                                                      o_.special_case);
-      degenerate += deg;
-      n = model_.Step(n, m);
-      moves.push_back(m);
-      nodes.push_back(n);
-    }
+    const bool multi = o_.field == "multi";
+    Walk(model_, n, std::max(cap, 0), nullptr, &moves, [&](const NodeState& at) {
+      nodes.push_back(at);
+      bool vanished = false;
+      return multi ? MultiSourceMove(model_, at, o_.special_case, &vanished)
+                   : GreedyMove(model_, at, model_.scenario().targets[NearestUnsensed(model_, at)],
+                                o_.special_case);
+    });
+    nodes.push_back(n);
     if (n.sensed == model_.all() &&
         static_cast<int>(prefix.size() + moves.size()) < best_steps_) {  // lines 2-4
       best_steps_ = static_cast<int>(prefix.size() + moves.size());
@@ -147,12 +146,12 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
   }
   std::vector<Move> prefix;
   b.Branch(model.Root(), prefix, 0);
-  if (b.best_steps_ == std::numeric_limits<int>::max()) {
+  const bool have_best = b.best_steps_ != std::numeric_limits<int>::max();
+  if (b.stopped_) {
+    StopForTime(options, have_best, &result);
+  } else if (!have_best) {
     result.status = PlanStatus::kStepLimit;
     result.message = "no potential path sensed every target within max_steps";
-  } else if (b.stopped_) {
-    result.status = PlanStatus::kTimeLimit;
-    result.message = "time limit reached; best path so far";
   }
   result.path = model.ToPath(b.best_);
   result.stats.iterations = b.local_paths_;

@@ -9,6 +9,7 @@
 #include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_single.h"
 #include "sensepath/discrete/sensing_table.h"
+#include "stops.h"
 
 namespace sensepath::discrete {
 
@@ -369,15 +370,11 @@ PlanResult LrtaPlanner::DoPlan(const Scenario& scenario, const PlanOptions& opti
   bool converged = false, exhausted = false;
   while (true) {
     if (budget.TimeUp()) {
-      result.status = PlanStatus::kTimeLimit;
-      result.message = "time limit reached; best path so far";
+      StopForTime(options, have_best, &result);
       break;
     }
     if (budget.NodesExceeded(search.arena().live(), NodeArena::kBytesPerNode)) {
-      result.status = options.node_limit > 0 && search.arena().live() >= options.node_limit
-                          ? PlanStatus::kNodeLimit
-                          : PlanStatus::kMemoryLimit;
-      result.message = "tree node limit reached; best path so far";
+      StopForNodes(options, search.arena().live(), have_best, &result);
       break;
     }
     if (search.root_h() == kInf) {  // the whole tree is culled: nothing shorter exists

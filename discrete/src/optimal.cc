@@ -8,6 +8,7 @@
 #include "huge_pages.h"
 #include "sensepath/discrete/potential_single.h"
 #include "sensepath/discrete/sensing_table.h"
+#include "stops.h"
 
 namespace sensepath::discrete {
 
@@ -116,10 +117,14 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   int upper = seed_ok ? static_cast<int>(seed_moves.size()) : options_.max_depth + 1;
   budget.MarkBest();
 
-  std::vector<ONode, HugePageAllocator<ONode>> arena;
-  arena.reserve(1 << 14);
+  // Chunked: growing never copies the nodes, so a search stopped by its time limit does not
+  // overrun it by copying a doubling array of hundreds of megabytes.
+  ChunkedArray<ONode> arena;
+  const auto push = [&arena](const NodeState& state, int32_t parent) {
+    arena[arena.Grow()] = ONode{state, parent};
+  };
   std::vector<std::vector<int32_t>> buckets(static_cast<size_t>(upper) + 1);
-  arena.push_back({model.Root(), -1});
+  push(model.Root(), -1);
   int32_t goal = -1;
   const int root_h = h(arena[0].state);
   int f_min = root_h;
@@ -133,21 +138,18 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   int64_t expanded = 0;
   bool proved = false;
   while (true) {
-    while (f_min < upper && buckets[f_min].empty()) ++f_min;
-    if (f_min >= upper) {
-      proved = true;
-      break;
-    }
+    // The budget first: a plan that ran out of it before the proof says so.
     if (budget.TimeUp()) {
-      result.status = PlanStatus::kTimeLimit;
-      result.message = "time limit reached before optimality was proved; best path so far";
+      StopForTime(options, goal >= 0 || seed_ok, &result);
       break;
     }
     if (budget.NodesExceeded(static_cast<int64_t>(arena.size()), kBytesPerNode)) {
-      result.status = options.node_limit > 0 && static_cast<int64_t>(arena.size()) >= options.node_limit
-                          ? PlanStatus::kNodeLimit
-                          : PlanStatus::kMemoryLimit;
-      result.message = "node limit reached before optimality was proved; best path so far";
+      StopForNodes(options, static_cast<int64_t>(arena.size()), goal >= 0 || seed_ok, &result);
+      break;
+    }
+    while (f_min < upper && buckets[f_min].empty()) ++f_min;
+    if (f_min >= upper) {
+      proved = true;
       break;
     }
     const int32_t i = buckets[f_min].back();
@@ -161,7 +163,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
         if (c.depth < upper) {
           upper = c.depth;
           goal = static_cast<int32_t>(arena.size());
-          arena.push_back({c, i});
+          push(c, i);
           budget.MarkBest();
         }
         continue;
@@ -169,7 +171,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       const int f = c.depth + h(c);
       if (f >= upper) continue;
       buckets[f].push_back(static_cast<int32_t>(arena.size()));
-      arena.push_back({c, i});
+      push(c, i);
       f_min = std::min(f_min, f);
     }
   }

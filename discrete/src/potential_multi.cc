@@ -27,23 +27,6 @@ Move MultiSourceMove(const TreeModel& model, const NodeState& node, bool special
   return special_case ? AvoidBlindTurn(model, node, m, near_target) : m;
 }
 
-WalkEnd MultiSourceWalk(const TreeModel& model, NodeState& node, bool special_case,
-                        int max_steps, Budget* budget, std::vector<Move>* moves,
-                        int* degenerate_steps) {
-  int steps = 0;
-  while (node.sensed != model.all()) {
-    if (steps >= max_steps) return WalkEnd::kStepLimit;
-    if (budget && budget->TimeUp()) return WalkEnd::kTimeLimit;
-    bool degenerate = false;
-    const Move m = MultiSourceMove(model, node, special_case, &degenerate);
-    *degenerate_steps += degenerate;
-    node = model.Step(node, m);
-    moves->push_back(m);
-    ++steps;
-  }
-  return WalkEnd::kDone;
-}
-
 PlanResult PotentialMultiPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
                                          Budget& budget) const {
   const TreeModel model(scenario, options.step_rad, TreeShapeFromString(options_.tree),
@@ -51,11 +34,16 @@ PlanResult PotentialMultiPlanner::DoPlan(const Scenario& scenario, const PlanOpt
   std::vector<Move> moves;
   NodeState node = model.Root();
   int degenerate = 0;
-  const WalkEnd end = MultiSourceWalk(model, node, options_.special_case, options_.max_steps,
-                                      &budget, &moves, &degenerate);
-  PlanResult result =
-      WalkResult(model, moves, end, options_.max_steps,
-                 " (the multi-source field need not converge, §3.3.2)", options_.sensing, budget);
+  const WalkEnd end =
+      Walk(model, node, options_.max_steps, &budget, &moves, [&](const NodeState& n) {
+        bool vanished = false;
+        const Move m = MultiSourceMove(model, n, options_.special_case, &vanished);
+        degenerate += vanished;
+        return m;
+      });
+  PlanResult result = WalkResult(model, moves, end, options_.max_steps,
+                                 " (the multi-source field need not converge, §3.3.2)",
+                                 options_.sensing, options, budget);
   result.details["degenerate_steps"] = degenerate;
   return result;
 }

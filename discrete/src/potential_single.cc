@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "stops.h"
+
 namespace sensepath::discrete {
 
 void GreedyOptions::Declare(OptionSet& set) {
@@ -74,28 +76,17 @@ Move AvoidBlindTurn(const TreeModel& model, const NodeState& node, Move best,
 
 WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, int max_steps,
                    Budget* budget, std::vector<Move>* moves) {
-  int steps = 0;
-  while (node.sensed != model.all()) {
-    if (steps >= max_steps) return WalkEnd::kStepLimit;
-    if (budget && budget->TimeUp()) return WalkEnd::kTimeLimit;
-    const int target = NearestUnsensed(model, node);
-    const Move m = GreedyMove(model, node, model.scenario().targets[target], special_case);
-    node = model.Step(node, m);
-    moves->push_back(m);
-    ++steps;
-  }
-  return WalkEnd::kDone;
+  return Walk(model, node, max_steps, budget, moves, [&](const NodeState& n) {
+    return GreedyMove(model, n, model.scenario().targets[NearestUnsensed(model, n)], special_case);
+  });
 }
 
 void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,
                        bool special_case, int max_steps, std::vector<Move>* moves) {
   const Footprint& sensor = model.scenario().sensor;
-  for (int steps = 0; steps < max_steps && node.sensed != model.all(); ++steps) {
-    if (sensor.Contains(node.frame.ToBody(goal))) return;
-    const Move m = GreedyMove(model, node, goal, special_case);
-    node = model.Step(node, m);
-    moves->push_back(m);
-  }
+  Walk(model, node, max_steps, nullptr, moves, [&](const NodeState& n) {
+    return sensor.Contains(n.frame.ToBody(goal)) ? Move::kNone : GreedyMove(model, n, goal, special_case);
+  });
 }
 
 PlanResult PotentialSinglePlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
@@ -106,19 +97,18 @@ PlanResult PotentialSinglePlanner::DoPlan(const Scenario& scenario, const PlanOp
   NodeState node = model.Root();
   const WalkEnd end =
       GreedyWalk(model, node, options_.special_case, options_.max_steps, &budget, &moves);
-  return WalkResult(model, moves, end, options_.max_steps, "", options_.sensing, budget);
+  return WalkResult(model, moves, end, options_.max_steps, "", options_.sensing, options, budget);
 }
 
 PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, WalkEnd end,
                       int max_steps, const std::string& step_note, const std::string& sensing,
-                      Budget& budget) {
+                      const PlanOptions& options, Budget& budget) {
   PlanResult result;
   if (end == WalkEnd::kStepLimit) {
     result.status = PlanStatus::kStepLimit;
     result.message = "step cap of " + std::to_string(max_steps) + " reached" + step_note;
   } else if (end == WalkEnd::kTimeLimit) {
-    result.status = PlanStatus::kTimeLimit;
-    result.message = "time limit reached before every target was sensed";
+    StopForTime(options, false, &result);
   }
   result.path = model.ToPath(moves);
   budget.MarkBest();

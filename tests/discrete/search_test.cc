@@ -227,37 +227,6 @@ TEST(DiscreteSearch, NilrtaNeverLongerThanPotentialSingle) {
   }
 }
 
-TEST(DiscreteSearch, LimitsStillReturnAVerifiedPathWithTheRightStatus) {
-  const PlannerRegistry registry = Registry();
-  const auto scenarios = testing::ThesisScenarios(8, 5, 17);
-  for (const std::string name : {"lrta", "nilrta", "optimal", "branch-single"}) {
-    const auto planner = registry.Create(name);
-    for (const Scenario& s : scenarios) {
-      PlanOptions tiny_time;
-      tiny_time.step_rad = 0.1765;
-      tiny_time.time_limit_s = 1e-9;
-      const PlanResult r = planner->Plan(s, tiny_time);
-      if (r.status != PlanStatus::kOk) {
-        EXPECT_EQ(r.status, PlanStatus::kTimeLimit) << name << " " << s.id;
-      }
-      ASSERT_TRUE(r.senses_all) << name << " " << s.id << ": " << r.message;
-      EXPECT_EQ(testing::IndependentCheck(s, r), "") << name;
-      if (name == "branch-single") continue;
-      PlanOptions few_nodes;
-      few_nodes.step_rad = 0.1765;
-      few_nodes.node_limit = 20;
-      const PlanResult q = planner->Plan(s, few_nodes);
-      EXPECT_EQ(q.status, PlanStatus::kNodeLimit) << name << " " << s.id;
-      ASSERT_TRUE(q.senses_all) << name << " " << s.id;
-      EXPECT_EQ(testing::IndependentCheck(s, q), "") << name;
-      PlanOptions little_memory;
-      little_memory.step_rad = 0.1765;
-      little_memory.memory_limit_mb = 0.001;
-      EXPECT_EQ(planner->Plan(s, little_memory).status, PlanStatus::kMemoryLimit) << name;
-    }
-  }
-}
-
 TEST(DiscreteSearch, SameSeedSameOutput) {
   const PlannerRegistry registry = Registry();
   for (const std::string name : {"lrta", "nilrta", "branch-single", "branch-multi", "optimal"}) {

@@ -19,12 +19,6 @@ namespace sensepath::discrete {
 Move MultiSourceMove(const TreeModel& model, const NodeState& node, bool special_case,
                      bool* degenerate);
 
-/// Multi-source steps from `node` until every target is sensed, `max_steps` steps or the
-/// budget's time (budget may be null). Appends the moves; counts degenerate steps.
-WalkEnd MultiSourceWalk(const TreeModel& model, NodeState& node, bool special_case,
-                        int max_steps, Budget* budget, std::vector<Move>* moves,
-                        int* degenerate_steps);
-
 class PotentialMultiPlanner : public PlannerWithOptions<GreedyOptions> {
  public:
   using PlannerWithOptions::PlannerWithOptions;

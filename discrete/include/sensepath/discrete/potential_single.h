@@ -40,9 +40,25 @@ int NearestUnsensed(const TreeModel& model, const NodeState& node);
 /// Why a walk stopped.
 enum class WalkEnd { kDone, kStepLimit, kTimeLimit };
 
-/// Algorithm 1 from `node`: greedy steps to the nearest unsensed target until every target is
-/// sensed, `max_steps` steps were taken or the budget's time is up (budget may be null).
-/// Appends the moves to `moves` and leaves `node` at the end of the walk.
+/// The one walk loop of the potential fields (§3.3) and the branching (§3.4): from `node`, the
+/// move `next(node)` until every target is sensed, `next` returns kNone (its own goal reached),
+/// `max_steps` steps were taken or the budget's time is up (budget may be null). Appends the
+/// moves to `moves` and leaves `node` at the end of the walk.
+template <class NextMove>
+WalkEnd Walk(const TreeModel& model, NodeState& node, int max_steps, Budget* budget,
+             std::vector<Move>* moves, NextMove next) {
+  for (int steps = 0; node.sensed != model.all(); ++steps) {
+    if (steps >= max_steps) return WalkEnd::kStepLimit;
+    if (budget && budget->TimeUp()) return WalkEnd::kTimeLimit;
+    const Move m = next(static_cast<const NodeState&>(node));
+    if (m == Move::kNone) break;
+    node = model.Step(node, m);
+    moves->push_back(m);
+  }
+  return WalkEnd::kDone;
+}
+
+/// Algorithm 1 from `node`: greedy steps to the nearest unsensed target (Walk).
 WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, int max_steps,
                    Budget* budget, std::vector<Move>* moves);
 
@@ -50,10 +66,10 @@ WalkEnd GreedyWalk(const TreeModel& model, NodeState& node, bool special_case, i
 /// (`step_note` explains a step cap), and the step counts and tree facts in stats and details.
 PlanResult WalkResult(const TreeModel& model, const std::vector<Move>& moves, WalkEnd end,
                       int max_steps, const std::string& step_note, const std::string& sensing,
-                      Budget& budget);
+                      const PlanOptions& options, Budget& budget);
 
 /// The overloaded SingleSource(P, R) of Algorithm 2: greedy steps toward the point `goal` until
-/// it lies inside the footprint, every target is sensed, or `max_steps` were taken.
+/// it lies inside the footprint, every target is sensed, or `max_steps` were taken (Walk).
 void GreedyWalkToPoint(const TreeModel& model, NodeState& node, const Eigen::Vector2d& goal,
                        bool special_case, int max_steps, std::vector<Move>* moves);
 

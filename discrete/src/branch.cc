@@ -5,8 +5,10 @@
 #include <random>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/discrete/heuristic.h"
 #include "sensepath/discrete/potential_multi.h"
 #include "sensepath/discrete/potential_single.h"
+#include "stops.h"
 
 namespace sensepath::discrete {
 
@@ -17,8 +19,9 @@ void BranchOptions::Declare(OptionSet& set) {
   set.Add("branch_probability", &branch_probability, "chance of branching at each node", 0.0, 1.0);
   set.Add("points", &points, "random points per branching", 1, 1000);
   set.Add("region", &region, "where random points are drawn", {"targets", "local"});
-  set.Add("region_margin", &region_margin, "targets region: growth of the bounding box", 0.0);
-  set.Add("local_radius", &local_radius, "local region: disc radius", 1e-6);
+  set.Add("region_margin", &region_margin, "targets region: growth of the bounding box, sensor widths",
+          0.0, 1e3);
+  set.Add("local_radius", &local_radius, "local region: disc radius, turn radii", 1e-6, 1e3);
   set.Add("max_branch_depth", &max_branch_depth, "nested branchings", 0, 100);
   set.Add("max_local_paths", &max_local_paths, "local paths in all", 0);
   set.Add("local_max_steps", &local_max_steps, "steps of one local path", 1);
@@ -46,8 +49,9 @@ class Brancher {
       lo_ = lo_.cwiseMin(p);
       hi_ = hi_.cwiseMax(p);
     }
-    lo_.array() -= o.region_margin;
-    hi_.array() += o.region_margin;
+    const double margin = o.region_margin * SensorWidth(model.scenario().sensor);
+    lo_.array() -= margin;
+    hi_.array() += margin;
   }
 
   double U() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
@@ -62,23 +66,21 @@ class Brancher {
 
   // Algorithm 2 from `start`, whose path from the root is `prefix`.
   void Branch(const NodeState& start, std::vector<Move>& prefix, int depth) {
-    if (stopped_) return;
+    if (stopped_ || (stopped_ = budget_.TimeUp())) return;
     // Line 1: the potential path from here, cut when it is no shorter than the best.
     std::vector<Move> moves;
-    std::vector<NodeState> nodes{start};
+    std::vector<NodeState> nodes;  // nodes[k]: where move k starts; then the end
     NodeState n = start;
     const int cap = std::min(o_.max_steps, best_steps_ - 1 - static_cast<int>(prefix.size()));
-    int degenerate = 0;
-    for (int k = 0; k < cap && n.sensed != model_.all(); ++k) {
-      bool deg = false;
-      const Move m = o_.field == "multi" ? MultiSourceMove(model_, n, o_.special_case, &deg)
-                                         : GreedyMove(model_, n, model_.scenario().targets[NearestUnsensed(model_, n)],
-                                                      o_.special_case);
-      degenerate += deg;
-      n = model_.Step(n, m);
-      moves.push_back(m);
-      nodes.push_back(n);
-    }
+    const bool multi = o_.field == "multi";
+    Walk(model_, n, std::max(cap, 0), nullptr, &moves, [&](const NodeState& at) {
+      nodes.push_back(at);
+      bool vanished = false;
+      return multi ? MultiSourceMove(model_, at, o_.special_case, &vanished)
+                   : GreedyMove(model_, at, model_.scenario().targets[NearestUnsensed(model_, at)],
+                                o_.special_case);
+    });
+    nodes.push_back(n);
     if (n.sensed == model_.all() &&
         static_cast<int>(prefix.size() + moves.size()) < best_steps_) {  // lines 2-4
       best_steps_ = static_cast<int>(prefix.size() + moves.size());
@@ -144,14 +146,14 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
   }
   std::vector<Move> prefix;
   b.Branch(model.Root(), prefix, 0);
-  if (b.best_steps_ == std::numeric_limits<int>::max()) {
+  const bool have_best = b.best_steps_ != std::numeric_limits<int>::max();
+  if (b.stopped_) {
+    StopForTime(options, have_best, &result);
+  } else if (!have_best) {
     result.status = PlanStatus::kStepLimit;
     result.message = "no potential path sensed every target within max_steps";
-  } else if (b.stopped_) {
-    result.status = PlanStatus::kTimeLimit;
-    result.message = "time limit reached; best path so far";
   }
-  result.path = MovesToPath(model, b.best_);
+  result.path = model.ToPath(b.best_);
   result.stats.iterations = b.local_paths_;
   result.stats.nodes_expanded = static_cast<int64_t>(b.best_.size());
   result.details = {{"steps", static_cast<int>(b.best_.size())},

@@ -8,15 +8,16 @@
 #include "huge_pages.h"
 #include "sensepath/discrete/potential_single.h"
 #include "sensepath/discrete/sensing_table.h"
+#include "stops.h"
 
 namespace sensepath::discrete {
 
 void OptimalOptions::Declare(OptionSet& set) {
   set.Add("sensing", &sensing, "where targets are sensed", {"nodes", "along"});
   set.Add("tree", &tree, "tree shape; auto prunes below 0.4706 rad", {"auto", "pruned", "full"});
-  set.Add("table_cell", &table_cell, "one-target step table: raster cell size", 1.0, 200.0);
-  set.Add("table_extent", &table_extent, "one-target step table: half-width of the raster", 500.0,
-          50000.0);
+  set.Add("table_cell", &table_cell, "one-target step table: raster cell, turn radii", 5e-4, 0.1);
+  set.Add("table_extent", &table_extent, "one-target step table: half-width of the raster, turn radii",
+          0.25, 30.0);
   set.Add("order_bound", &order_bound, "add the Held-Karp target-order term to the heuristic");
   set.Add("special_case", &special_case, "seed path: §3.1.4 turn-circle rule");
   set.Add("max_depth", &max_depth, "depth bound when the seed path fails", 1, 60000);
@@ -25,6 +26,12 @@ void OptimalOptions::Declare(OptionSet& set) {
 bool OptimalOptions::IsValid(std::string* error) const {
   if (table_extent < 4 * table_cell) {
     *error = "table_extent must be at least 4 table cells";
+    return false;
+  }
+  if (2.0 * table_extent / table_cell > SensingTable::kMaxCellsPerSide) {
+    *error = "table_extent / table_cell must be at most " +
+             std::to_string(SensingTable::kMaxCellsPerSide / 2) + " (a raster of at most " +
+             std::to_string(SensingTable::kMaxCellsPerSide) + " cells a side)";
     return false;
   }
   return true;
@@ -44,10 +51,6 @@ class Heuristic {
   Heuristic(const TreeModel& model, std::shared_ptr<const SensingTable> table, bool order_bound)
       : model_(model), table_(std::move(table)), n_(model.target_count()) {
     const auto& t = model.scenario().targets;
-    for (int i = 0; i < n_; ++i) {
-      tx_.push_back(t[i].x());
-      ty_.push_back(t[i].y());
-    }
     order_ = order_bound && n_ >= 2 && n_ <= kMaxOrderTargets;
     if (!order_) return;
     const double reach = model.scenario().sensor.reach();
@@ -78,15 +81,8 @@ class Heuristic {
 
   int operator()(const NodeState& s) const {
     if (s.sensed == model_.all()) return 0;
-    const int st = table_->StateIndex(s.last, s.before);
     int v[64];
-    int hmax = 0;
-    for (int i = 0; i < n_; ++i) {
-      if (s.sensed & (TargetMask{1} << i)) continue;
-      const double dx = tx_[i] - s.frame.x, dy = ty_[i] - s.frame.y;
-      v[i] = table_->Steps(st, s.frame.c * dx + s.frame.s * dy, -s.frame.s * dx + s.frame.c * dy);
-      hmax = std::max(hmax, v[i]);
-    }
+    const int hmax = table_->TargetSteps(model_, s, v);
     if (!order_) return hmax;
     const size_t unsensed = static_cast<size_t>(model_.all() & ~s.sensed);
     int horder = std::numeric_limits<int>::max();
@@ -99,7 +95,6 @@ class Heuristic {
   const TreeModel& model_;
   std::shared_ptr<const SensingTable> table_;
   int n_;
-  std::vector<double> tx_, ty_;
   bool order_ = false;
   std::vector<int> p_;
 };
@@ -122,10 +117,14 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   int upper = seed_ok ? static_cast<int>(seed_moves.size()) : options_.max_depth + 1;
   budget.MarkBest();
 
-  std::vector<ONode, HugePageAllocator<ONode>> arena;
-  arena.reserve(1 << 14);
+  // Chunked: growing never copies the nodes, so a search stopped by its time limit does not
+  // overrun it by copying a doubling array of hundreds of megabytes.
+  ChunkedArray<ONode> arena;
+  const auto push = [&arena](const NodeState& state, int32_t parent) {
+    arena[arena.Grow()] = ONode{state, parent};
+  };
   std::vector<std::vector<int32_t>> buckets(static_cast<size_t>(upper) + 1);
-  arena.push_back({model.Root(), -1});
+  push(model.Root(), -1);
   int32_t goal = -1;
   const int root_h = h(arena[0].state);
   int f_min = root_h;
@@ -139,21 +138,18 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   int64_t expanded = 0;
   bool proved = false;
   while (true) {
-    while (f_min < upper && buckets[f_min].empty()) ++f_min;
-    if (f_min >= upper) {
-      proved = true;
-      break;
-    }
+    // The budget first: a plan that ran out of it before the proof says so.
     if (budget.TimeUp()) {
-      result.status = PlanStatus::kTimeLimit;
-      result.message = "time limit reached before optimality was proved; best path so far";
+      StopForTime(options, goal >= 0 || seed_ok, &result);
       break;
     }
     if (budget.NodesExceeded(static_cast<int64_t>(arena.size()), kBytesPerNode)) {
-      result.status = options.node_limit > 0 && static_cast<int64_t>(arena.size()) >= options.node_limit
-                          ? PlanStatus::kNodeLimit
-                          : PlanStatus::kMemoryLimit;
-      result.message = "node limit reached before optimality was proved; best path so far";
+      StopForNodes(options, static_cast<int64_t>(arena.size()), goal >= 0 || seed_ok, &result);
+      break;
+    }
+    while (f_min < upper && buckets[f_min].empty()) ++f_min;
+    if (f_min >= upper) {
+      proved = true;
       break;
     }
     const int32_t i = buckets[f_min].back();
@@ -167,7 +163,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
         if (c.depth < upper) {
           upper = c.depth;
           goal = static_cast<int32_t>(arena.size());
-          arena.push_back({c, i});
+          push(c, i);
           budget.MarkBest();
         }
         continue;
@@ -175,7 +171,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       const int f = c.depth + h(c);
       if (f >= upper) continue;
       buckets[f].push_back(static_cast<int32_t>(arena.size()));
-      arena.push_back({c, i});
+      push(c, i);
       f_min = std::min(f_min, f);
     }
   }
@@ -190,7 +186,7 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     result.status = PlanStatus::kFailed;
     result.message = "no path within max_depth senses every target";
   }
-  result.path = MovesToPath(model, moves);
+  result.path = model.ToPath(moves);
   result.stats.iterations = expanded;
   result.stats.nodes_expanded = static_cast<int64_t>(arena.size());
   result.stats.peak_nodes = static_cast<int64_t>(arena.size());

@@ -28,11 +28,13 @@ find_package(Threads REQUIRED)
 
 include(cmake/SensepathHelpers.cmake)
 
-# Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete} -> core.
+# Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete, touring} -> core
+# (touring and linkage also use dubins).
 add_subdirectory(core)
 add_subdirectory(dubins)
 add_subdirectory(linkage)
 add_subdirectory(discrete)
+add_subdirectory(touring)
 add_subdirectory(experiments)
 
 if(BUILD_TESTING)

@@ -63,3 +63,7 @@ add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath)
 set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)
+
+sensepath_add_test(touring_test
+  SOURCES touring/touring_test.cc
+  LIBS sensepath::touring sensepath::discrete sensepath_test_support)

@@ -3,6 +3,7 @@
 #include "sensepath/discrete/register.h"
 #include "sensepath/dubins/register.h"
 #include "sensepath/linkage/register.h"
+#include "sensepath/touring/register.h"
 
 namespace sensepath::experiments {
 
@@ -11,6 +12,7 @@ PlannerRegistry BuiltinRegistry() {
   discrete::RegisterDiscretePlanners(registry);
   dubins::RegisterDubinsPlanners(registry);
   linkage::RegisterLinkagePlanners(registry);
+  touring::RegisterTouringPlanners(registry);
   return registry;
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+// `touring`: the shortest sensing path or tour in the continuum of sensing configurations.
+// Each target's sensing set is sampled on its boundary (headings x boundary positions), every
+// pair of samples is costed with the batch Dubins kernel, and orders and samples are searched
+// together (sample_graph.h: the exact programme while it fits, else a large-neighbourhood
+// search). The best route is then refined with its order fixed: around every visit a 3 x 3
+// grid of headings and boundary positions is resampled, the best choice over all visits at
+// once is a layered shortest path, and the grid shrinks by half whenever it brings nothing,
+// down to `min_step_rad`. The refined visits join the samples and the search runs again; the
+// planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
+// time limit with the best route so far (status time_limit).
+//
+// details: "method" (exact | lns), "headings" and "positions" sampled per set, "samples" (in
+// the graph at the end), "rounds", "refinement_steps", "lns_iterations", "order" and
+// "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
+
+#include <cstdint>
+#include <string>
+
+#include "sensepath/core/options.h"
+#include "sensepath/core/planner.h"
+
+namespace sensepath::touring {
+
+struct TouringOptions {
+  int headings = 12;    ///< headings sampled per sensing set
+  int positions = 12;   ///< boundary positions sampled per sensing set
+  /// Most samples over all sets; beyond it headings and positions shrink by the same factor
+  /// (to no fewer than 4 each), since the table of pair costs grows as its square.
+  int64_t max_samples = 2400;
+  /// The exact programme runs while it needs at most this many operations (about 1 ns each).
+  double exact_max_operations = 3e8;
+  int lns_remove = 4;          ///< most visits removed and reinserted per search iteration
+  int64_t lns_stall = 500;     ///< iterations without improvement that end a search
+  double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
+  double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
+  int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)
+  /// Boundary configurations lie this fraction of the set's size inside it (see Problem).
+  double inset = 1e-6;
+
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+class TouringPlanner : public PlannerWithOptions<TouringOptions> {
+ public:
+  using PlannerWithOptions::PlannerWithOptions;
+
+ private:
+  PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
+                    Budget& budget) const override;
+};
+
+}  // namespace sensepath::touring

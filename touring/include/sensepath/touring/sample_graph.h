@@ -1,0 +1,94 @@
+#pragma once
+// The generalized TSP over sampled sensing configurations: every target's set S_i is
+// represented by a cluster of samples, a route picks one sample of each cluster and an order,
+// and its length is the sum of the shortest Dubins paths between consecutive samples (Obermeyer,
+// Oberlin and Darbha's sampling-based approach to the Dubins TSP with neighbourhoods, 2012).
+// Three searches over it: the exact dynamic programme over (visited set, last sample) of Held
+// and Karp, a large-neighbourhood search (remove and reinsert visits, then re-pick every sample
+// for the new order, in the spirit of Smith and Imeson's GLNS, 2017) beyond it, and the
+// shortest choice of samples for a fixed order (a layered shortest path).
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sensepath/core/planner.h"
+#include "sensepath/core/pose.h"
+#include "sensepath/touring/problem.h"
+
+namespace sensepath::touring {
+
+/// One sampled configuration of a sensing set.
+struct Sample {
+  int target = 0;
+  double heading = 0.0;
+  double u = 0.0;          ///< boundary parameter (Problem::Configuration)
+  bool at_start = false;   ///< the start pose itself, which already senses the target
+  Pose pose;
+};
+
+/// An order with one sample per visit.
+struct Route {
+  std::vector<int> samples;  ///< indices into the graph, in visiting order
+  double length = std::numeric_limits<double>::infinity();
+};
+
+class SampleGraph {
+ public:
+  /// Costs every ordered pair of samples (and the start pose) with the batch Dubins kernel.
+  SampleGraph(const Problem& problem, std::vector<Sample> samples);
+  /// Appends samples, costing only the pairs that involve them; returns the first new index.
+  int Extend(const std::vector<Sample>& samples);
+
+  const Problem& problem() const { return *problem_; }
+  int size() const { return static_cast<int>(samples_.size()); }
+  const Sample& sample(int k) const { return samples_[k]; }
+  /// The samples of target i.
+  const std::vector<int>& cluster(int i) const { return clusters_[i]; }
+  /// Dubins length from sample a to sample b; kStart stands for the start pose.
+  double cost(int a, int b) const { return cost_[Node(a) * stride_ + Node(b)]; }
+  static constexpr int kStart = -1;
+
+  /// The length of a route (open, closed back to the start, or a free-start loop).
+  double Length(const std::vector<int>& samples) const;
+
+  /// Bytes of the cost table for `samples` samples.
+  static double TableBytes(int64_t samples) { return 8.0 * (samples + 1) * (samples + 1); }
+
+ private:
+  size_t Node(int k) const { return static_cast<size_t>(k + 1); }
+  void Cost(int first_new);
+
+  const Problem* problem_;
+  std::vector<Sample> samples_;
+  std::vector<std::vector<int>> clusters_;
+  size_t stride_ = 0;
+  std::vector<double> cost_;
+};
+
+/// The samples of `order` of shortest route: a layered shortest path. For a free-start loop the
+/// first visit's sample is `anchor` when given (>= 0), else every sample of it is tried.
+Route BestSamples(const SampleGraph& g, const std::vector<int>& order, int anchor = -1);
+
+/// Operations of the exact programme (for the choice between it and the search).
+double ExactOperations(const SampleGraph& g);
+/// Bytes of the exact programme's tables.
+double ExactBytes(const SampleGraph& g);
+/// The shortest route over all orders and samples (Held-Karp). Stops with an empty route when
+/// the budget's time runs out.
+Route SolveExact(const SampleGraph& g, Budget& budget);
+
+struct LnsReport {
+  int64_t iterations = 0;
+  bool time_up = false;
+};
+/// Large-neighbourhood search from `seed`: remove 1..max_remove visits (random ones or a run of
+/// consecutive ones), reinsert each where it adds least, re-pick the samples (BestSamples), keep
+/// the result when it is shorter. Ends after `stall` iterations in a row without improvement.
+Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, std::mt19937_64& rng,
+          Budget& budget, LnsReport* report);
+
+/// Targets of a route, in order.
+std::vector<int> Order(const SampleGraph& g, const Route& route);
+
+}  // namespace sensepath::touring

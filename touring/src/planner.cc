@@ -1,0 +1,220 @@
+#include "sensepath/touring/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/dubins/dubins_path.h"
+#include "sensepath/touring/problem.h"
+#include "sensepath/touring/sample_graph.h"
+
+namespace sensepath::touring {
+
+void TouringOptions::Declare(OptionSet& set) {
+  set.Add("headings", &headings, "headings sampled per sensing set", 1, 3600);
+  set.Add("positions", &positions, "boundary positions sampled per sensing set", 1, 3600);
+  set.Add("max_samples", &max_samples, "most samples over all sets (headings and positions shrink beyond)",
+          1, 100000);
+  set.Add("exact_max_operations", &exact_max_operations,
+          "the exact programme runs while it needs at most this many operations", 0.0, 1e12);
+  set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
+  set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
+          int64_t{1} << 40);
+  set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
+  set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
+  set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
+  set.Add("inset", &inset, "boundary samples lie this fraction of the set's size inside it", 0.0, 1e-3);
+}
+
+bool TouringOptions::IsValid(std::string* error) const { return true; }
+
+namespace {
+
+// The base samples: `headings` x about `positions` boundary configurations of every set, and
+// the start pose for a set it already lies in.
+std::vector<Sample> BaseSamples(const Problem& problem, int headings, int positions) {
+  std::vector<Sample> samples;
+  for (int i = 0; i < problem.size(); ++i) {
+    if (problem.start_senses(i)) samples.push_back({i, problem.start().heading, 0.0, true, problem.start()});
+    for (int h = 0; h < headings; ++h) {
+      const double psi = kTwoPi * h / headings;
+      for (double u : problem.BoundaryPositions(i, positions))
+        samples.push_back({i, psi, u, false, problem.Configuration(i, psi, u)});
+    }
+  }
+  return samples;
+}
+
+// Nearest-neighbour order over the target positions, from the start (or target 0).
+std::vector<int> GreedyOrder(const Scenario& scenario) {
+  const int n = static_cast<int>(scenario.targets.size());
+  std::vector<int> order;
+  std::vector<bool> used(n, false);
+  Eigen::Vector2d at = scenario.free_start ? scenario.targets[0] : scenario.start.position();
+  for (int k = 0; k < n; ++k) {
+    int pick = -1;
+    for (int i = 0; i < n; ++i)
+      if (!used[i] && (pick < 0 || (scenario.targets[i] - at).norm() < (scenario.targets[pick] - at).norm()))
+        pick = i;
+    used[pick] = true;
+    order.push_back(pick);
+    at = scenario.targets[pick];
+  }
+  return order;
+}
+
+struct Refined {
+  std::vector<Sample> visits;
+  double length = 0.0;
+  int64_t steps = 0;
+  bool time_up = false;
+};
+
+// Pattern search on all visits at once, order fixed: a 3 x 3 grid of (heading, boundary
+// parameter) around every visit, the best combination a layered shortest path over the grids.
+Refined Refine(const Problem& problem, std::vector<Sample> visits, double length, double step_psi,
+               double step_u, double min_step, Budget& budget) {
+  Refined out{std::move(visits), length};
+  std::vector<int> order;
+  for (const Sample& v : out.visits) order.push_back(v.target);
+  while (step_psi >= min_step) {
+    if (budget.TimeUpNow()) {
+      out.time_up = true;
+      break;
+    }
+    ++out.steps;
+    std::vector<Sample> grid;
+    for (const Sample& v : out.visits) {
+      grid.push_back(v);  // the incumbent first, so ties keep it
+      if (v.at_start) continue;
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b) {
+          if (a == 0 && b == 0) continue;
+          const double psi = v.heading + a * step_psi, u = v.u + b * step_u;
+          grid.push_back({v.target, psi, u, false, problem.Configuration(v.target, psi, u)});
+        }
+    }
+    const SampleGraph local(problem, grid);
+    const Route r = BestSamples(local, order);
+    if (r.length < out.length * (1.0 - 1e-15)) {
+      for (size_t k = 0; k < order.size(); ++k) out.visits[k] = local.sample(r.samples[k]);
+      out.length = r.length;
+      budget.MarkBest();
+    } else {
+      step_psi /= 2.0;
+      step_u /= 2.0;
+    }
+  }
+  return out;
+}
+
+Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
+  const Pose start = problem.ends() == Ends::kFreeStart ? visits.front().pose : problem.start();
+  Path path(start, problem.rho());
+  Pose at = start;
+  auto leg = [&](const Pose& to) {
+    path.Append(dubins::DubinsShortest(at, to, problem.rho()).ToPath(at));
+    at = to;
+  };
+  for (const Sample& v : visits) leg(v.pose);
+  if (problem.ends() != Ends::kOpen) leg(start);
+  return path;
+}
+
+}  // namespace
+
+PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                  Budget& budget) const {
+  const Problem problem = Problem::FromScenario(scenario, options_.inset);
+  const int n = problem.size();
+  PlanResult result;
+  result.path = Path(scenario.start, problem.rho());
+
+  int headings = options_.headings, positions = options_.positions;
+  const double base = static_cast<double>(n) * headings * positions;
+  if (base > options_.max_samples) {
+    const double f = std::sqrt(options_.max_samples / base);
+    headings = std::max(std::min(4, headings), static_cast<int>(std::lround(headings * f)));
+    positions = std::max(std::min(4, positions), static_cast<int>(std::lround(positions * f)));
+  }
+  const double memory_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : DefaultMemoryLimitMb();
+  std::vector<Sample> samples = BaseSamples(problem, headings, positions);
+  // Room for the visits later rounds add.
+  const int64_t most = static_cast<int64_t>(samples.size()) + int64_t{n} * options_.max_rounds;
+  if (SampleGraph::TableBytes(most) > memory_mb * 1e6) {
+    result.status = PlanStatus::kMemoryLimit;
+    result.message = "touring: the table of pair costs needs more than the memory limit (lower headings, "
+                     "positions or max_samples)";
+    return result;
+  }
+  SampleGraph graph(problem, std::move(samples));
+  const bool exact = ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
+                     ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_mb * 1e6;
+
+  std::mt19937_64 rng(options.seed);
+  Route best = BestSamples(graph, GreedyOrder(scenario));
+  std::vector<Sample> visits;
+  for (int s : best.samples) visits.push_back(graph.sample(s));
+  double length = best.length;
+  budget.MarkBest();
+
+  LnsReport lns;
+  int64_t refinement_steps = 0;
+  int rounds = 0;
+  bool time_up = false, converged = false;
+  while (rounds < options_.max_rounds && !time_up && !converged) {
+    ++rounds;
+    const double before = length;
+    Route found = exact ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
+                                                          options_.lns_stall, rng, budget, &lns);
+    time_up = found.samples.empty() || lns.time_up;
+    if (!found.samples.empty() && found.length < length) {
+      best = found;
+      length = found.length;
+      visits.clear();
+      for (int s : best.samples) visits.push_back(graph.sample(s));
+      budget.MarkBest();
+    }
+    if (time_up) break;
+    // The grid spacing of the base samples is where resampling starts.
+    Refined refined = Refine(problem, visits, length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
+                             options_.min_step_rad, budget);
+    refinement_steps += refined.steps;
+    time_up = refined.time_up;
+    visits = refined.visits;
+    length = refined.length;
+    converged = before - length <= options_.tolerance * length;
+    if (time_up || converged) break;
+    // The refined visits join the samples, so the next search sees the route exactly and may
+    // reorder it.
+    const int first = graph.Extend(visits);
+    best.samples.clear();
+    for (int k = 0; k < n; ++k) best.samples.push_back(first + k);
+    best.length = graph.Length(best.samples);
+  }
+
+  result.path = FlyRoute(problem, visits);
+  result.status = time_up ? PlanStatus::kTimeLimit : converged ? PlanStatus::kOk : PlanStatus::kEvaluationLimit;
+  if (time_up) result.message = "touring: time limit reached; the best route so far";
+  else if (!converged) result.message = "touring: max_rounds reached before a round improved by less than tolerance";
+  result.stats.iterations = lns.iterations + refinement_steps;
+  nlohmann::json configurations = nlohmann::json::array();
+  std::vector<int> order;
+  for (const Sample& v : visits) {
+    configurations.push_back({v.pose.x, v.pose.y, v.pose.heading});
+    order.push_back(v.target);
+  }
+  result.details = {{"method", exact ? "exact" : "lns"},
+                    {"headings", headings},
+                    {"positions", positions},
+                    {"samples", graph.size()},
+                    {"rounds", rounds},
+                    {"refinement_steps", refinement_steps},
+                    {"lns_iterations", lns.iterations},
+                    {"order", order},
+                    {"configurations", configurations}};
+  return result;
+}
+
+}  // namespace sensepath::touring

@@ -51,14 +51,14 @@ TEST(Touring, DtspnToursAreNeverBelowTheLowerBoundAndWithinATenthPercentOfTheBes
   }
 }
 
-TEST(Touring, DISABLED_NeverLongerThanTheExactTreeSearchAt300Feet) {
+TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {
   const auto registry = Registry();
-  const auto touring = registry.Create("touring", kQuick);
+  const auto touring = registry.Create("touring");
   const auto optimal = registry.Create("optimal", {{"sensing", "along"}});
   PlanOptions tree;
   tree.step_rad = 300.0 / 1700.0;
   double sum_touring = 0, sum_optimal = 0;
-  for (const Scenario& s : testing::ThesisScenarios(3, 6, 7)) {
+  for (const Scenario& s : testing::ThesisScenarios(3, 8, 7)) {
     const PlanResult r = touring->Plan(s);
     ExpectValid(s, r);
     const PlanResult o = optimal->Plan(s, tree);
@@ -68,7 +68,8 @@ TEST(Touring, DISABLED_NeverLongerThanTheExactTreeSearchAt300Feet) {
     sum_touring += r.length;
     sum_optimal += o.length;
   }
-  EXPECT_LT(sum_touring, sum_optimal * 0.99);
+  // The continuum lies several per cent below the 300 ft tree.
+  EXPECT_LT(sum_touring, sum_optimal * 0.97);
 }
 
 Scenario Transformed(Scenario s, double scale, double angle, Eigen::Vector2d shift) {
@@ -89,17 +90,19 @@ Scenario Transformed(Scenario s, double scale, double angle, Eigen::Vector2d shi
   return s;
 }
 
-TEST(Touring, DISABLED_LengthsAreInvariantUnderScaleTranslationRotationAndMirror) {
-  const auto touring = Registry().Create("touring", kQuick);
+TEST(Touring, LengthsAreInvariantUnderScaleTranslationRotationAndMirror) {
+  const auto touring = Registry().Create("touring");
   std::vector<Scenario> cases = testing::ThesisScenarios(3, 2, 11);
   const auto tours = testing::ReadDtspnTours();
   cases.push_back(testing::DtspnScenario(tours.front()));
   for (const Scenario& s : cases) {
     const double base = touring->Plan(s).length;
-    // Rotations by a multiple of the heading grid's step map the samples onto themselves;
-    // other angles sample differently and may settle elsewhere by the refinement's tolerance.
-    for (const auto& [scale, angle, tol] : {std::tuple{3.0, 0.0, 1e-9}, std::tuple{0.01, kPi / 2, 1e-9},
-                                            std::tuple{1.0, 0.7, 1e-3}}) {
+    // Scale, translation, rotations by a multiple of the heading grid's step and the mirror
+    // map the samples onto themselves, so the search must find the same lengths. Other angles
+    // sample differently, and the search (a heuristic beyond the grid) may settle in another
+    // local optimum: within 2 % on footprints, where the landscape is rugged.
+    for (const auto& [scale, angle, tol] : {std::tuple{3.0, 0.0, 1e-6}, std::tuple{0.01, kPi / 2, 1e-6},
+                                            std::tuple{1.0, 0.7, 2e-2}}) {
       const Scenario t = Transformed(s, scale, angle, {123.0 * scale, -45.0 * scale});
       const PlanResult r = touring->Plan(t);
       ExpectValid(t, r);
@@ -110,7 +113,7 @@ TEST(Touring, DISABLED_LengthsAreInvariantUnderScaleTranslationRotationAndMirror
     m.start = {s.start.x, -s.start.y, -s.start.heading};
     const PlanResult r = touring->Plan(m);
     ExpectValid(m, r);
-    EXPECT_NEAR(r.length, base, 1e-3 * base) << s.id << " mirrored";
+    EXPECT_NEAR(r.length, base, 1e-6 * base) << s.id << " mirrored";
   }
 }
 

@@ -18,6 +18,7 @@ void TouringOptions::Declare(OptionSet& set) {
           1, 100000);
   set.Add("exact_max_operations", &exact_max_operations,
           "the exact programme runs while it needs at most this many operations", 0.0, 1e12);
+  set.Add("probes", &probes, "turns probed from the start and from every visit", 0, 3600);
   set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
   set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
           int64_t{1} << 40);
@@ -44,6 +45,16 @@ std::vector<Sample> BaseSamples(const Problem& problem, int headings, int positi
     }
   }
   return samples;
+}
+
+// Samples where probes from `from` first sense the `wanted` targets.
+void AddProbes(const Problem& problem, const Pose& from, int count, const std::vector<int>& wanted,
+               std::vector<Sample>* samples) {
+  if (count == 0) return;
+  for (const auto& [i, q] : problem.Probe(from, count, wanted)) {
+    const double u = problem.BoundaryParameter(i, q);
+    samples->push_back({i, q.heading, u, false, problem.Configuration(i, q.heading, u)});
+  }
 }
 
 // Nearest-neighbour order over the target positions, from the start (or target 0).
@@ -140,8 +151,12 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   }
   const double memory_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : DefaultMemoryLimitMb();
   std::vector<Sample> samples = BaseSamples(problem, headings, positions);
-  // Room for the visits later rounds add.
-  const int64_t most = static_cast<int64_t>(samples.size()) + int64_t{n} * options_.max_rounds;
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  if (problem.ends() != Ends::kFreeStart) AddProbes(problem, problem.start(), options_.probes, all, &samples);
+  // Room for what later rounds add (visits and probes).
+  const int64_t per_round = int64_t{n} * (1 + 3 * (2 + 2 * options_.probes));
+  const int64_t most = static_cast<int64_t>(samples.size()) + per_round * options_.max_rounds;
   if (SampleGraph::TableBytes(most) > memory_mb * 1e6) {
     result.status = PlanStatus::kMemoryLimit;
     result.message = "touring: the table of pair costs needs more than the memory limit (lower headings, "
@@ -187,8 +202,14 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     converged = before - length <= options_.tolerance * length;
     if (time_up || converged) break;
     // The refined visits join the samples, so the next search sees the route exactly and may
-    // reorder it.
-    const int first = graph.Extend(visits);
+    // reorder it, with what probes from each visit sense of the next three targets.
+    std::vector<Sample> added = visits;
+    for (int k = 0; k < n; ++k) {
+      std::vector<int> next;
+      for (int j = k + 1; j < std::min(n, k + 4); ++j) next.push_back(visits[j].target);
+      AddProbes(problem, visits[k].pose, options_.probes, next, &added);
+    }
+    const int first = graph.Extend(added);
     best.samples.clear();
     for (int k = 0; k < n; ++k) best.samples.push_back(first + k);
     best.length = graph.Length(best.samples);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/core/sense.h"
@@ -10,6 +11,7 @@ namespace sensepath::touring {
 
 Problem Problem::FromScenario(const Scenario& scenario, double inset) {
   Problem p;
+  p.scenario_ = scenario;
   p.ends_ = !scenario.closed() ? Ends::kOpen : scenario.free_start ? Ends::kFreeStart : Ends::kClosed;
   p.start_ = scenario.start;
   p.rho_ = scenario.vehicle.turn_radius;
@@ -51,6 +53,39 @@ Pose Problem::Configuration(int i, double heading, double u) const {
   const Eigen::Vector2d body = centroid_ + (1.0 - inset_) * (a + w * (b - a) - centroid_);
   const double c = std::cos(heading), s = std::sin(heading);
   return {t.x() - (c * body.x() - s * body.y()), t.y() - (s * body.x() + c * body.y()), heading};
+}
+
+double Problem::BoundaryParameter(int i, const Pose& q) const {
+  const Eigen::Vector2d& t = targets_[i];
+  if (is_disk(i)) return WrapTwoPi(std::atan2(q.y - t.y(), q.x - t.x())) / kTwoPi;
+  const Eigen::Vector2d body = q.ToBody(t);
+  double nearest = std::numeric_limits<double>::infinity(), u = 0.0;
+  for (size_t k = 0; k < polygon_.size(); ++k) {
+    const Eigen::Vector2d& a = polygon_[k];
+    const Eigen::Vector2d e = polygon_[(k + 1) % polygon_.size()] - a;
+    const double w = std::clamp((body - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const double d = (a + w * e - body).norm();
+    if (d < nearest) nearest = d, u = cumulative_[k] + w * (cumulative_[k + 1] - cumulative_[k]);
+  }
+  return u >= 1.0 ? 0.0 : u;
+}
+
+std::vector<std::pair<int, Pose>> Problem::Probe(const Pose& from, int count,
+                                                 const std::vector<int>& wanted) const {
+  std::vector<std::pair<int, Pose>> out;
+  // Far enough to reach every target from anywhere in the scenario.
+  const double reach = 4.0 * LengthScale(scenario_);
+  auto fly = [&](const Pose& q, SegmentKind kind, double length) {
+    for (int i : wanted)
+      if (const auto s = FirstSensing(q, kind, length, rho_, scenario_, i))
+        out.emplace_back(i, Advance(q, kind, *s, rho_));
+  };
+  for (SegmentKind side : {SegmentKind::kLeft, SegmentKind::kRight}) {
+    fly(from, side, kTwoPi * rho_);
+    for (int k = 0; k < count; ++k)
+      fly(Advance(from, side, kTwoPi * rho_ * k / count, rho_), SegmentKind::kStraight, reach);
+  }
+  return out;
 }
 
 std::vector<double> Problem::BoundaryPositions(int i, int count) const {

@@ -6,7 +6,9 @@
 // search). The best route is then refined with its order fixed: around every visit a 3 x 3
 // grid of headings and boundary positions is resampled, the best choice over all visits at
 // once is a layered shortest path, and the grid shrinks by half whenever it brings nothing,
-// down to `min_step_rad`. The refined visits join the samples and the search runs again; the
+// down to `min_step_rad`. The refined visits join the samples, with the configurations at which
+// a turn or a turn and a straight leaving each visit first senses the next targets (and, from
+// the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
 // time limit with the best route so far (status time_limit).
 //
@@ -30,6 +32,8 @@ struct TouringOptions {
   int64_t max_samples = 2400;
   /// The exact programme runs while it needs at most this many operations (about 1 ns each).
   double exact_max_operations = 3e8;
+  /// Turns probed from the start and from every visit (Problem::Probe; 0 = none).
+  int probes = 36;
   int lns_remove = 4;          ///< most visits removed and reinserted per search iteration
   int64_t lns_stall = 500;     ///< iterations without improvement that end a search
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this

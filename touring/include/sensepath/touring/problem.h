@@ -9,6 +9,7 @@
 // the target sits, or of the disk's circle at which the vehicle is).
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "sensepath/core/pose.h"
@@ -40,12 +41,26 @@ class Problem {
 
   /// The configuration of S_i's boundary at heading psi and boundary parameter u (periodic, 1).
   Pose Configuration(int i, double heading, double u) const;
+  /// The boundary parameter u of a configuration q = (p, psi) at (or near) S_i's boundary: the
+  /// angle of p about the disk's centre, or where the target's body-frame position lies on the
+  /// footprint's perimeter (its nearest point).
+  double BoundaryParameter(int i, const Pose& q) const;
+  /// The configurations (target, pose) at which the vehicle first senses each `wanted` target
+  /// flying from `from`: a full left or right circle, or a turn of
+  /// k / count of a circle followed by a straight (k = 0 .. count-1, both sides). The
+  /// shortest paths often sense a target on a turn or a straight that leaves a visit, where a
+  /// configuration a little off it is a full circle away; sampling misses those, probing finds
+  /// them.
+  std::vector<std::pair<int, Pose>> Probe(const Pose& from, int count,
+                                          const std::vector<int>& wanted) const;
+  const Scenario& scenario() const { return scenario_; }
   /// About `count` boundary parameters spread evenly over S_i's boundary; on a footprint each
   /// edge gets its share by length, its first vertex included (corners are where a turning
   /// path often first catches a target).
   std::vector<double> BoundaryPositions(int i, int count) const;
 
  private:
+  Scenario scenario_;
   Ends ends_ = Ends::kOpen;
   Pose start_;
   double rho_ = 1.0;

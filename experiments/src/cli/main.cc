@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   std::vector<sensepath::cli::Command> commands = {
       sensepath::cli::AddDemoCommand(app),
       sensepath::cli::AddDubinsCommand(app),
+      sensepath::cli::AddDtspnBenchCommand(app),
       sensepath::cli::AddLandscapeCommand(app),
       sensepath::cli::AddPlanCommand(app),
       sensepath::cli::AddPlannersCommand(app),

@@ -27,3 +27,8 @@ if(EXISTS "${SENSEPATH_LISTING_DIR}/Makefile")
   add_custom_target(thesis_listing DEPENDS ${CMAKE_BINARY_DIR}/listing/batch)
   add_dependencies(discrete_benchmark thesis_listing)
 endif()
+
+# touring beside the exact tree search on thesis scenarios.
+add_executable(touring_benchmark touring_benchmark.cc)
+target_link_libraries(touring_benchmark PRIVATE sensepath::experiments)
+set_target_properties(touring_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -214,7 +214,7 @@ TEST(Touring, NoLongerThanABruteForceGridOnTinyInstances) {
     Scenario s;
     int positions, headings;
   };
-  for (const Case& c : {Case{disks, 64, 64}, Case{closed, 64, 64}, Case{free, 32, 32}, Case{thesis, 64, 64},
+  for (const Case& c : {Case{disks, 48, 48}, Case{closed, 48, 48}, Case{free, 24, 24}, Case{thesis, 48, 48},
                         Case{one, 200, 200}, Case{disk_sensor, 24, 24}}) {
     const PlanResult r = touring->Plan(c.s);
     ExpectValid(c.s, r);

@@ -154,18 +154,18 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   if (problem.ends() != Ends::kFreeStart) AddProbes(problem, problem.start(), options_.probes, all, &samples);
-  // Room for what later rounds add (visits and probes).
-  const int64_t per_round = int64_t{n} * (1 + 3 * (2 + 2 * options_.probes));
-  const int64_t most = static_cast<int64_t>(samples.size()) + per_round * options_.max_rounds;
-  if (SampleGraph::TableBytes(most) > memory_mb * 1e6) {
+  const double memory_bytes = memory_mb * 1e6;
+  if (SampleGraph::TableBytes(static_cast<int64_t>(samples.size())) > memory_bytes) {
     result.status = PlanStatus::kMemoryLimit;
     result.message = "touring: the table of pair costs needs more than the memory limit (lower headings, "
                      "positions or max_samples)";
     return result;
   }
+  // Later rounds add the refined visits and their probes, up to twice max_samples in all.
+  const int64_t most = std::max<int64_t>(2 * options_.max_samples, static_cast<int64_t>(samples.size()));
   SampleGraph graph(problem, std::move(samples));
   const bool exact = ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
-                     ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_mb * 1e6;
+                     ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_bytes;
 
   std::mt19937_64 rng(options.seed);
   Route best = BestSamples(graph, GreedyOrder(scenario));
@@ -177,7 +177,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   LnsReport lns;
   int64_t refinement_steps = 0;
   int rounds = 0;
-  bool time_up = false, converged = false;
+  bool time_up = false, converged = false, memory_up = false;
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
@@ -203,11 +203,18 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     if (time_up || converged) break;
     // The refined visits join the samples, so the next search sees the route exactly and may
     // reorder it, with what probes from each visit sense of the next three targets.
-    std::vector<Sample> added = visits;
+    std::vector<Sample> added = visits, probed;
     for (int k = 0; k < n; ++k) {
       std::vector<int> next;
       for (int j = k + 1; j < std::min(n, k + 4); ++j) next.push_back(visits[j].target);
-      AddProbes(problem, visits[k].pose, options_.probes, next, &added);
+      AddProbes(problem, visits[k].pose, options_.probes, next, &probed);
+    }
+    const int64_t grown = graph.size() + static_cast<int64_t>(added.size() + probed.size());
+    if (grown <= most && SampleGraph::TableBytes(grown) <= memory_bytes)
+      added.insert(added.end(), probed.begin(), probed.end());
+    if (SampleGraph::TableBytes(graph.size() + n) > memory_bytes) {
+      memory_up = true;
+      break;
     }
     const int first = graph.Extend(added);
     best.samples.clear();
@@ -216,8 +223,12 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   }
 
   result.path = FlyRoute(problem, visits);
-  result.status = time_up ? PlanStatus::kTimeLimit : converged ? PlanStatus::kOk : PlanStatus::kEvaluationLimit;
+  result.status = time_up     ? PlanStatus::kTimeLimit
+                  : memory_up ? PlanStatus::kMemoryLimit
+                  : converged ? PlanStatus::kOk
+                              : PlanStatus::kEvaluationLimit;
   if (time_up) result.message = "touring: time limit reached; the best route so far";
+  else if (memory_up) result.message = "touring: memory limit reached; the best route so far";
   else if (!converged) result.message = "touring: max_rounds reached before a round improved by less than tolerance";
   result.stats.iterations = lns.iterations + refinement_steps;
   nlohmann::json configurations = nlohmann::json::array();

@@ -44,7 +44,7 @@ set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPAT
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
-  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc
+  SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc cli/dtspn_bench_cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
 

@@ -15,6 +15,7 @@ sensepath_add_library(experiments
   SOURCES src/builtin.cc src/svg.cc src/generate.cc src/config.cc src/results_db.cc
           src/runner.cc src/stats.cc src/report.cc src/landscape.cc src/text_io.cc src/dubins_csv.cc
   PUBLIC_DEPS sensepath::core sensepath::discrete sensepath::dubins sensepath::linkage
+              sensepath::touring
   PRIVATE_DEPS SQLite::SQLite3 Ceres::ceres yaml-cpp Threads::Threads)
 target_include_directories(sensepath_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(sensepath_experiments sensepath_version)
@@ -22,7 +23,7 @@ add_dependencies(sensepath_experiments sensepath_version)
 add_executable(sensepath
   src/cli/main.cc src/cli/plan_flags.cc src/cli/plan.cc src/cli/verify.cc src/cli/planners.cc
   src/cli/demo.cc src/cli/dubins.cc src/cli/landscape.cc src/cli/generate.cc
-  src/cli/experiment.cc src/cli/merge.cc src/cli/report.cc)
+  src/cli/experiment.cc src/cli/merge.cc src/cli/report.cc src/cli/dtspn_bench.cc)
 target_link_libraries(sensepath PRIVATE sensepath::experiments CLI11::CLI11)
 
 if(SENSEPATH_BUILD_BENCHMARKS)

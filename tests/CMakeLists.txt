@@ -46,6 +46,7 @@ set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPAT
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
   SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc cli/new_user_test.cc
+          cli/dtspn_bench_cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
 
@@ -80,3 +81,7 @@ set_tests_properties(Slurm.RecipeArrayPreemptResubmitMerge PROPERTIES TIMEOUT 40
 
 # The fuzz harnesses' corpora replayed (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
+
+sensepath_add_test(touring_test
+  SOURCES touring/touring_test.cc
+  LIBS sensepath::touring sensepath::discrete sensepath_test_support)

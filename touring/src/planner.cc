@@ -1,0 +1,252 @@
+#include "sensepath/touring/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/dubins/dubins_path.h"
+#include "sensepath/touring/problem.h"
+#include "sensepath/touring/sample_graph.h"
+
+namespace sensepath::touring {
+
+void TouringOptions::Declare(OptionSet& set) {
+  set.Add("headings", &headings, "headings sampled per sensing set", 1, 3600);
+  set.Add("positions", &positions, "boundary positions sampled per sensing set", 1, 3600);
+  set.Add("max_samples", &max_samples, "most samples over all sets (headings and positions shrink beyond)",
+          1, 100000);
+  set.Add("exact_max_operations", &exact_max_operations,
+          "the exact programme runs while it needs at most this many operations", 0.0, 1e12);
+  set.Add("probes", &probes, "turns probed from the start and from every visit", 0, 3600);
+  set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
+  set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
+          int64_t{1} << 40);
+  set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
+  set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
+  set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
+  set.Add("inset", &inset, "boundary samples lie this fraction of the set's size inside it", 0.0, 1e-3);
+}
+
+bool TouringOptions::IsValid(std::string* error) const { return true; }
+
+namespace {
+
+// The base samples: `headings` x about `positions` boundary configurations of every set, and
+// the start pose for a set it already lies in.
+std::vector<Sample> BaseSamples(const Problem& problem, int headings, int positions) {
+  std::vector<Sample> samples;
+  for (int i = 0; i < problem.size(); ++i) {
+    if (problem.start_senses(i)) samples.push_back({i, problem.start().heading, 0.0, true, problem.start()});
+    for (int h = 0; h < headings; ++h) {
+      const double psi = kTwoPi * h / headings;
+      for (double u : problem.BoundaryPositions(i, positions))
+        samples.push_back({i, psi, u, false, problem.Configuration(i, psi, u)});
+    }
+  }
+  return samples;
+}
+
+// Samples where probes from `from` first sense the `wanted` targets.
+void AddProbes(const Problem& problem, const Pose& from, int count, const std::vector<int>& wanted,
+               std::vector<Sample>* samples) {
+  if (count == 0) return;
+  for (const auto& [i, q] : problem.Probe(from, count, wanted)) {
+    const double u = problem.BoundaryParameter(i, q);
+    samples->push_back({i, q.heading, u, false, problem.Configuration(i, q.heading, u)});
+  }
+}
+
+// Nearest-neighbour order over the target positions, from the start (or target 0).
+std::vector<int> GreedyOrder(const Scenario& scenario) {
+  const int n = static_cast<int>(scenario.targets.size());
+  std::vector<int> order;
+  std::vector<bool> used(n, false);
+  Eigen::Vector2d at = scenario.free_start ? scenario.targets[0] : scenario.start.position();
+  for (int k = 0; k < n; ++k) {
+    int pick = -1;
+    for (int i = 0; i < n; ++i)
+      if (!used[i] && (pick < 0 || (scenario.targets[i] - at).norm() < (scenario.targets[pick] - at).norm()))
+        pick = i;
+    used[pick] = true;
+    order.push_back(pick);
+    at = scenario.targets[pick];
+  }
+  return order;
+}
+
+struct Refined {
+  std::vector<Sample> visits;
+  double length = 0.0;
+  int64_t steps = 0;
+  bool time_up = false;
+};
+
+// Pattern search on all visits at once, order fixed: a 3 x 3 grid of (heading, boundary
+// parameter) around every visit, the best combination a layered shortest path over the grids.
+Refined Refine(const Problem& problem, std::vector<Sample> visits, double length, double step_psi,
+               double step_u, double min_step, Budget& budget) {
+  Refined out{std::move(visits), length};
+  std::vector<int> order;
+  for (const Sample& v : out.visits) order.push_back(v.target);
+  while (step_psi >= min_step) {
+    if (budget.TimeUpNow()) {
+      out.time_up = true;
+      break;
+    }
+    ++out.steps;
+    std::vector<Sample> grid;
+    for (const Sample& v : out.visits) {
+      grid.push_back(v);  // the incumbent first, so ties keep it
+      if (v.at_start) continue;
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b) {
+          if (a == 0 && b == 0) continue;
+          const double psi = v.heading + a * step_psi, u = v.u + b * step_u;
+          grid.push_back({v.target, psi, u, false, problem.Configuration(v.target, psi, u)});
+        }
+    }
+    const SampleGraph local(problem, grid);
+    const Route r = BestSamples(local, order);
+    if (r.length < out.length * (1.0 - 1e-15)) {
+      for (size_t k = 0; k < order.size(); ++k) out.visits[k] = local.sample(r.samples[k]);
+      out.length = r.length;
+      budget.MarkBest();
+    } else {
+      step_psi /= 2.0;
+      step_u /= 2.0;
+    }
+  }
+  return out;
+}
+
+Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
+  const Pose start = problem.ends() == Ends::kFreeStart ? visits.front().pose : problem.start();
+  Path path(start, problem.rho());
+  Pose at = start;
+  auto leg = [&](const Pose& to) {
+    path.Append(dubins::DubinsShortest(at, to, problem.rho()).ToPath(at));
+    at = to;
+  };
+  for (const Sample& v : visits) leg(v.pose);
+  if (problem.ends() != Ends::kOpen) leg(start);
+  return path;
+}
+
+}  // namespace
+
+PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
+                                  Budget& budget) const {
+  const Problem problem = Problem::FromScenario(scenario, options_.inset);
+  const int n = problem.size();
+  PlanResult result;
+  result.path = Path(scenario.start, problem.rho());
+
+  int headings = options_.headings, positions = options_.positions;
+  const double base = static_cast<double>(n) * headings * positions;
+  if (base > options_.max_samples) {
+    const double f = std::sqrt(options_.max_samples / base);
+    headings = std::max(std::min(4, headings), static_cast<int>(std::lround(headings * f)));
+    positions = std::max(std::min(4, positions), static_cast<int>(std::lround(positions * f)));
+  }
+  const double memory_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : DefaultMemoryLimitMb();
+  std::vector<Sample> samples = BaseSamples(problem, headings, positions);
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  if (problem.ends() != Ends::kFreeStart) AddProbes(problem, problem.start(), options_.probes, all, &samples);
+  const double memory_bytes = memory_mb * 1e6;
+  if (SampleGraph::TableBytes(static_cast<int64_t>(samples.size())) > memory_bytes) {
+    result.status = PlanStatus::kMemoryLimit;
+    result.message = "touring: the table of pair costs needs more than the memory limit (lower headings, "
+                     "positions or max_samples)";
+    return result;
+  }
+  // Later rounds add the refined visits and their probes, up to twice max_samples in all.
+  const int64_t most = std::max<int64_t>(2 * options_.max_samples, static_cast<int64_t>(samples.size()));
+  SampleGraph graph(problem, std::move(samples));
+  const bool exact = ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
+                     ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_bytes;
+
+  std::mt19937_64 rng(options.seed);
+  Route best = BestSamples(graph, GreedyOrder(scenario));
+  std::vector<Sample> visits;
+  for (int s : best.samples) visits.push_back(graph.sample(s));
+  double length = best.length;
+  budget.MarkBest();
+
+  LnsReport lns;
+  int64_t refinement_steps = 0;
+  int rounds = 0;
+  bool time_up = false, converged = false, memory_up = false;
+  while (rounds < options_.max_rounds && !time_up && !converged) {
+    ++rounds;
+    const double before = length;
+    Route found = exact ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
+                                                          options_.lns_stall, rng, budget, &lns);
+    time_up = found.samples.empty() || lns.time_up;
+    if (!found.samples.empty() && found.length < length) {
+      best = found;
+      length = found.length;
+      visits.clear();
+      for (int s : best.samples) visits.push_back(graph.sample(s));
+      budget.MarkBest();
+    }
+    if (time_up) break;
+    // The grid spacing of the base samples is where resampling starts.
+    Refined refined = Refine(problem, visits, length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
+                             options_.min_step_rad, budget);
+    refinement_steps += refined.steps;
+    time_up = refined.time_up;
+    visits = refined.visits;
+    length = refined.length;
+    converged = before - length <= options_.tolerance * length;
+    if (time_up || converged) break;
+    // The refined visits join the samples, so the next search sees the route exactly and may
+    // reorder it, with what probes from each visit sense of the next three targets.
+    std::vector<Sample> added = visits, probed;
+    for (int k = 0; k < n; ++k) {
+      std::vector<int> next;
+      for (int j = k + 1; j < std::min(n, k + 4); ++j) next.push_back(visits[j].target);
+      AddProbes(problem, visits[k].pose, options_.probes, next, &probed);
+    }
+    const int64_t grown = graph.size() + static_cast<int64_t>(added.size() + probed.size());
+    if (grown <= most && SampleGraph::TableBytes(grown) <= memory_bytes)
+      added.insert(added.end(), probed.begin(), probed.end());
+    if (SampleGraph::TableBytes(graph.size() + n) > memory_bytes) {
+      memory_up = true;
+      break;
+    }
+    const int first = graph.Extend(added);
+    best.samples.clear();
+    for (int k = 0; k < n; ++k) best.samples.push_back(first + k);
+    best.length = graph.Length(best.samples);
+  }
+
+  result.path = FlyRoute(problem, visits);
+  result.status = time_up     ? PlanStatus::kTimeLimit
+                  : memory_up ? PlanStatus::kMemoryLimit
+                  : converged ? PlanStatus::kOk
+                              : PlanStatus::kEvaluationLimit;
+  if (time_up) result.message = "touring: time limit reached; the best route so far";
+  else if (memory_up) result.message = "touring: memory limit reached; the best route so far";
+  else if (!converged) result.message = "touring: max_rounds reached before a round improved by less than tolerance";
+  result.stats.iterations = lns.iterations + refinement_steps;
+  nlohmann::json configurations = nlohmann::json::array();
+  std::vector<int> order;
+  for (const Sample& v : visits) {
+    configurations.push_back({v.pose.x, v.pose.y, v.pose.heading});
+    order.push_back(v.target);
+  }
+  result.details = {{"method", exact ? "exact" : "lns"},
+                    {"headings", headings},
+                    {"positions", positions},
+                    {"samples", graph.size()},
+                    {"rounds", rounds},
+                    {"refinement_steps", refinement_steps},
+                    {"lns_iterations", lns.iterations},
+                    {"order", order},
+                    {"configurations", configurations}};
+  return result;
+}
+
+}  // namespace sensepath::touring

@@ -15,11 +15,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(BUILD_TESTING "Build the GoogleTest suites" ON)
 option(SENSEPATH_BUILD_BENCHMARKS "Build the Google Benchmark executables (make bench)" ON)
 option(SENSEPATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SENSEPATH_BUILD_PYTHON "Build the Python module into build/python (import sensepath)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(SENSEPATH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SENSEPATH_BUILD_PYTHON)
+  # The component libraries are also linked into the Python module, a shared object, so they are
+  # position-independent. Without semantic interposition the compiler still inlines and calls
+  # their functions directly, as in a position-independent executable.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,6 +43,9 @@ add_subdirectory(dubins)
 add_subdirectory(linkage)
 add_subdirectory(discrete)
 add_subdirectory(experiments)
+if(SENSEPATH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -63,3 +63,16 @@ add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath)
 set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)
+
+# The Python module's tests (pytest), run with the interpreter the module is built for, one ctest
+# test per file. Bytecode, pytest's temporary folders and matplotlib's cache stay in the build tree.
+if(TARGET sensepath_python)
+  foreach(suite scenario plan studies examples)
+    add_test(NAME Python.${suite}
+      COMMAND ${SENSEPATH_PYTHON} -m pytest -q -p no:cacheprovider
+              --basetemp=${CMAKE_BINARY_DIR}/python/pytest/${suite}
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(Python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SENSEPATH_PYTHON_DIR};SENSEPATH_BIN=${CMAKE_BINARY_DIR}/bin/sensepath;SENSEPATH_SOURCE=${CMAKE_SOURCE_DIR};SENSEPATH_CACHE_DIR=${CMAKE_BINARY_DIR}/python/cache;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/matplotlib")
+  endforeach()
+endif()

@@ -55,14 +55,19 @@ Pose Path::PoseAt(double s) const {
   return pose;
 }
 
-std::vector<Pose> Path::Sample(double ds) const {
+std::vector<Pose> Path::Sample(double ds, std::vector<double>* arc_lengths) const {
   std::vector<Pose> poses{start_};
+  if (arc_lengths) *arc_lengths = {0.0};
   Pose pose = start_;
+  double s0 = 0.0;
   for (const Segment& seg : segments_) {
     const int n = std::max(1, static_cast<int>(std::ceil(seg.length / ds)));
-    for (int i = 1; i <= n; ++i)
+    for (int i = 1; i <= n; ++i) {
       poses.push_back(Advance(pose, seg.kind, seg.length * i / n, turn_radius_));
+      if (arc_lengths) arc_lengths->push_back(s0 + seg.length * i / n);
+    }
     pose = poses.back();
+    s0 += seg.length;
   }
   return poses;
 }

@@ -55,7 +55,7 @@ json ToJson(const PlanResult& r) {
       {"turn_radius", r.turn_radius},
       {"segments", segments},
       {"length", r.length},
-      {"length_rt", r.turn_radius > 0 ? r.length / r.turn_radius : 0.0},
+      {"length_rt", r.length_rt()},
       {"order", r.order},
       {"visits", visits},
       {"stats",

@@ -376,12 +376,15 @@ std::vector<Scenario> ReadScenarios(const std::string& path, ScenarioFormat form
   return ParseTargetsTxt(text, path);
 }
 
-Scenario ReadScenario(const std::string& path, ScenarioFormat format, double turn_radius) {
-  auto all = ReadScenarios(path, format, turn_radius);
+Scenario OnlyScenario(std::vector<Scenario> all, const std::string& source) {
   if (all.size() != 1)
-    throw InputError(path + ": holds " + std::to_string(all.size()) +
+    throw InputError(source + ": holds " + std::to_string(all.size()) +
                      " scenarios; one is expected here");
-  return all.front();
+  return std::move(all.front());
+}
+
+Scenario ReadScenario(const std::string& path, ScenarioFormat format, double turn_radius) {
+  return OnlyScenario(ReadScenarios(path, format, turn_radius), path);
 }
 
 std::string ScenariosToJsonLines(const std::vector<Scenario>& scenarios) {

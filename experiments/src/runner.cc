@@ -191,7 +191,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       row.message = result.message;
       row.senses_all = result.senses_all;
       row.length = result.length;
-      row.length_rt = result.turn_radius > 0 ? result.length / result.turn_radius : 0.0;
+      row.length_rt = result.length_rt();
       row.wall_s = result.stats.wall_s;
       row.time_to_best_s = result.stats.time_to_best_s;
       row.nodes_expanded = result.stats.nodes_expanded;

@@ -39,8 +39,9 @@ class Path {
   Pose end() const;
   /// Exact pose at arc length s (clamped to [0, length()]).
   Pose PoseAt(double s) const;
-  /// Poses every `ds` of arc length, first and last pose included.
-  std::vector<Pose> Sample(double ds) const;
+  /// Poses every `ds` of arc length at most (each segment in equal pieces), first and last pose
+  /// and every knot included; `arc_lengths`, when given, receives the arc length of each pose.
+  std::vector<Pose> Sample(double ds, std::vector<double>* arc_lengths = nullptr) const;
   /// Pose at the start of each segment plus the end pose (segments().size() + 1 entries).
   std::vector<Pose> Knots() const;
   /// "L300.0 S120.5 ..." for messages.

@@ -51,6 +51,8 @@ struct PlanResult {
   Path path;
   double length = 0.0;  ///< == path.length()
   double turn_radius = 0.0;
+  /// length in turning radii (0 while no turn radius is set).
+  double length_rt() const { return turn_radius > 0 ? length / turn_radius : 0.0; }
   std::vector<int> order;     ///< targets in order of first sensing (re-flown, continuous)
   std::vector<Visit> visits;  ///< same order as `order`
   PlanStats stats;

@@ -80,6 +80,9 @@ ScenarioFormat ScenarioFormatFromString(const std::string& name, const std::stri
 std::vector<Scenario> ReadScenarios(const std::string& path,
                                     ScenarioFormat format = ScenarioFormat::kAuto,
                                     double turn_radius = 0.0);
+/// The one scenario of `all`; throws InputError ("<source>: holds 3 scenarios; one is expected
+/// here") when there are none or several.
+Scenario OnlyScenario(std::vector<Scenario> all, const std::string& source);
 /// Reads a file that must hold exactly one scenario.
 Scenario ReadScenario(const std::string& path, ScenarioFormat format = ScenarioFormat::kAuto,
                       double turn_radius = 0.0);

@@ -49,13 +49,15 @@ def main():
           f"C++ {statistics.median(cpp_s):.4f} s, overhead {100 * ratio:.2f} % "
           f"(target <= 5 %: {'met' if ratio <= 0.05 else 'MISSED'})")
 
+    # A potential-single plan takes microseconds, so one preemption of a busy machine can
+    # double a block's time: many blocks, and their median.
     per_call, cpp_us = [], []
-    for _ in range(args.repeats):
+    for _ in range(10 * args.repeats):
         total, cpp = timed(scenarios, "potential-single")
         per_call.append((total - cpp) / len(scenarios) * 1e6)
         cpp_us.append(cpp / len(scenarios) * 1e6)
     overhead = statistics.median(per_call)
-    print(f"potential-single, prebuilt scenarios, {args.count} calls: C++ "
+    print(f"potential-single, prebuilt scenarios, {10 * args.repeats} x {args.count} calls: C++ "
           f"{statistics.median(cpp_us):.2f} us per call, overhead {overhead:.2f} us per call "
           f"(target <= 5 us: {'met' if overhead <= 5 else 'MISSED'})")
 

@@ -29,7 +29,9 @@ def main():
     parser.add_argument("--count", type=int, default=30, help="scenarios in the seeded set")
     parser.add_argument("--planners", default=",".join(OPTIMIZERS),
                         help="comma-separated planners to compare")
-    parser.add_argument("--jobs", type=int, default=1, help="runs in parallel")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="runs in parallel (1: two Ipopt runs at once in one process crash in "
+                             "Ipopt's linear solver, MUMPS)")
     args = parser.parse_args()
 
     config = {

@@ -50,6 +50,24 @@ nlohmann::json PlanJson(py::handle plan) {
 /// purpose: a py::object must not be destroyed after the interpreter is finalized.
 py::object* samples_type = nullptr;
 
+/// The planner of this thread's last plan() call, reused when the next call names the same
+/// planner and options: building one (binding and checking its options) costs a few
+/// microseconds, a fifth of a greedy planner's whole plan. Plan() is const and each thread has
+/// its own, so no planner object is used by two threads at once.
+const Planner& ThreadPlanner(const std::string& name, const KeyValues& options) {
+  thread_local struct {
+    std::string name;
+    KeyValues options;
+    std::unique_ptr<Planner> planner;
+  } last;
+  if (!last.planner || last.name != name || last.options != options) {
+    last.planner = Registry().Create(name, options);
+    last.name = name;
+    last.options = options;
+  }
+  return *last.planner;
+}
+
 }  // namespace
 
 void BindPlan(py::module_& m) {
@@ -199,7 +217,7 @@ included): Samples(x, y, heading, s), numpy arrays, heading in radians, s the ar
           PlanResult r;
           {
             py::gil_scoped_release release;
-            r = Registry().Create(planner, kv)->Plan(scenario, o);
+            r = ThreadPlanner(planner, kv).Plan(scenario, o);
           }
           if (r.status == PlanStatus::kInvalidInput) throw InputError(r.message);
           return r;

@@ -101,3 +101,25 @@ def test_generate_gives_the_cli_set(cli):
     with pytest.raises(ValueError) as raised:
         sensepath.generate(0, 5, 11)
     assert str(raised.value) == cli.error("generate", "--targets", 0)
+
+
+def test_the_type_stubs_name_what_the_module_has():
+    import ast
+    import os
+
+    from sensepath import _sensepath
+    stubs = ast.parse(open(os.path.join(os.path.dirname(sensepath.__file__), "_sensepath.pyi")).read())
+    stubbed = {}
+    for node in stubs.body:
+        if isinstance(node, ast.ClassDef):
+            stubbed[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+        elif isinstance(node, ast.FunctionDef):
+            stubbed[node.name] = None
+    public = {n for n in dir(_sensepath) if not n.startswith("__")}
+    assert set(stubbed) == public
+    for name, members in stubbed.items():
+        if members is None or name == "Samples":
+            continue
+        runtime = {n for n in dir(getattr(_sensepath, name)) if not n.startswith("_")}
+        assert members - {"__init__", "__eq__", "__bool__"} == runtime, name
+    assert set(sensepath.__all__) == (public - {"_runs"}) | {"load_runs"}

@@ -16,6 +16,7 @@ option(BUILD_TESTING "Build the GoogleTest suites" ON)
 option(SENSEPATH_BUILD_BENCHMARKS "Build the Google Benchmark executables (make bench)" ON)
 option(SENSEPATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SENSEPATH_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; make fuzz)" OFF)
+option(SENSEPATH_BUILD_PYTHON "Build the Python module into build/python (import sensepath)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(SENSEPATH_SANITIZE)
@@ -26,6 +27,14 @@ if(SENSEPATH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SENSEPATH_BUILD_PYTHON)
+  # The component libraries are also linked into the Python module, a shared object, so they are
+  # position-independent. Without semantic interposition the compiler still inlines and calls
+  # their functions directly, as in a position-independent executable.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -42,6 +51,9 @@ add_subdirectory(linkage)
 add_subdirectory(discrete)
 add_subdirectory(touring)
 add_subdirectory(experiments)
+if(SENSEPATH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

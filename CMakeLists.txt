@@ -31,6 +31,7 @@ include(cmake/SensepathHelpers.cmake)
 # Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete} -> core.
 add_subdirectory(core)
 add_subdirectory(dubins)
+add_subdirectory(bounds)
 add_subdirectory(linkage)
 add_subdirectory(discrete)
 add_subdirectory(experiments)

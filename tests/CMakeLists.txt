@@ -48,6 +48,10 @@ sensepath_add_test(cli_test
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
 
+sensepath_add_test(bounds_test
+  SOURCES bounds/edge_bound_test.cc bounds/tour_bound_test.cc
+  LIBS sensepath::bounds sensepath::dubins sensepath_test_support)
+
 sensepath_add_test(linkage_test
   SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc
   LIBS sensepath::linkage sensepath_test_support)

@@ -1,0 +1,74 @@
+#pragma once
+// A certified lower bound on the length of every Dubins path from any configuration of one cell
+// to any configuration of another, where a cell is a disk of positions times an interval of
+// headings: the generalized Dubins interval problem (GDIP; Vana and Faigl, RSS 2018, whose
+// exact solution OptimalDTSPN uses as its edge cost). The bound here is computed differently,
+// by interval analysis of Dubins' six words with a small branch and bound, and is proved below.
+//
+// Proof sketch (every step a superset or a relaxation, so the result is <= the true minimum):
+//  1. Dubins paths are invariant under translation, so only the displacement d = p1 - p0 matters;
+//     over p0 in disk(c0, r0) and p1 in disk(c1, r1) it ranges exactly over disk(c1 - c0, r0 + r1).
+//  2. The shortest path between two configurations is the shortest feasible one of the six words
+//     LSL, RSR, LSR, RSL, RLR, LRL (Dubins 1957), so a lower bound of each word's length over
+//     the part of the box where it exists, minimised over words, bounds the minimum from below.
+//  3. Each word is written through its turning circles' centres, p +- rho n(theta) with
+//     n(theta) = (-sin theta, cos theta): the centre-to-centre vector w is d plus or minus
+//     rho n(theta0) and rho n(theta1). Over the box, n(theta) of a heading interval of half-width
+//     h <= pi/2 lies in the disk of centre cos(h) n(mid) and radius sin(h) (the arc's chord disk;
+//     the unit disk beyond pi/2), so w lies in a disk whose centre and radius are the sums: hence
+//     an interval for |w| and one for its direction (asin of radius over distance).
+//       - CSC, same side: straight = |w|, the straight's heading psi = angle(w); turns
+//         mod_2pi(+-(psi - theta0)) and mod_2pi(+-(theta1 - psi)); their sum is also at least
+//         mod_2pi(+-(theta1 - theta0)), which covers w = 0 (the word is one arc).
+//       - CSC, mixed sides: exists when |w| >= 2 rho; straight = sqrt(|w|^2 - 4 rho^2),
+//         psi = angle(w) +- asin(2 rho / |w|).
+//       - CCC: exists when |w| <= 4 rho; the middle circle sits at 2 rho from both, at angle
+//         angle(w) +- acos(|w| / 4 rho) from w, on either side (both are taken); the three arcs
+//         follow from the tangent points' headings.
+//     Every term is a monotone or interval-evaluated function of those intervals, each treated
+//     as independent of the others (a superset of the true joint range), and the least value of
+//     mod_2pi over an interval containing a multiple of 2 pi is 0. Intervals are widened by
+//     1e-9 rad and 1e-12 rho before use, so rounding cannot push a bound above a true length.
+//  4. Every path is also at least as long as the straight distance: min |d| = |c1 - c0| - r.
+//  5. Branch and bound splits the box (a heading interval in halves, the displacement disk into
+//     seven disks of half its radius, which cover it) and returns the least bound over the
+//     boxes left, never more than the best exact length found at a box's centre.
+// As boxes shrink the interval bounds converge to the exact lengths: a cell of zero radius and
+// zero heading widths gives the point-to-point Dubins length (dubins::DubinsShortestLength) up
+// to the 1e-9 widening.
+
+#include <Eigen/Core>
+
+#include "sensepath/core/options.h"
+
+namespace sensepath::bounds {
+
+/// A set of configurations: positions in a disk, headings in [heading_lo, heading_lo + width].
+struct Cell {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;         ///< >= 0, scenario length unit
+  double heading_lo = 0.0;     ///< radians, any value
+  double heading_width = 0.0;  ///< radians in [0, 2 pi]; 2 pi = any heading
+};
+
+struct EdgeBoundOptions {
+  /// Branch and bound stops once the bound is within this of the best path found, in turning
+  /// radii.
+  double tolerance_rt = 1e-3;
+  /// Boxes split at most this many times per edge (0: the bound of the whole cell pair only).
+  int max_splits = 16;
+
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+/// Lower bound on the length of every Dubins path (turn radius `rho` > 0) from a configuration of
+/// `from` to one of `to`; <= the true minimum (header). Never negative.
+double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
+                      const EdgeBoundOptions& options = {});
+
+/// The interval bound of step 3-4 alone (no splitting), for tests and callers that split cells
+/// themselves.
+double IntervalLowerBound(const Cell& from, const Cell& to, double rho);
+
+}  // namespace sensepath::bounds

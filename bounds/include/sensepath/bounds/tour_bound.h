@@ -1,0 +1,83 @@
+#pragma once
+// A certified lower bound on the length of every flyable path that senses all targets of a
+// scenario: open paths from the start pose (the thesis's problem), closed tours through a given
+// start, and closed tours with a free start (the Dubins TSP with neighbourhoods); targets sensed
+// by a footprint (rectangle or polygon), a disk sensor, or their own disk regions.
+//
+// Why it is a lower bound. Let P be any path that senses every target and S_i target i's
+// sensing set in configuration space. Targets the start already senses are dropped (a
+// relaxation). Every other target is first sensed where P enters S_i from outside, on the
+// boundary of S_i: for a footprint, with the target on the footprint's boundary; for a disk
+// (sensor or region), on its circle with the heading pointing into it or along it (the distance
+// to the centre does not grow there). The entries occur along P in some order, and the piece of
+// P between two consecutive entries is a path between them, so |P| >= the sum of the Dubins
+// distances between consecutive entries (from the start; back to the start for a closed tour;
+// cyclically for a free start). A closed tour with a free start need not enter a set it never
+// leaves; it lies inside S_i only if S_i's positions hold a closed curve of curvature at most
+// 1/rho, which needs their reach (footprint reach or disk radius) to be at least rho (at the
+// curve's point farthest from the target its curvature is at least 1 / that distance), and it
+// meets every other set, so that set's position disk meets every other's; such a tour is at
+// least 2 pi rho long (Fenchel: a closed curve turns at least 2 pi), so the bound is capped at
+// 2 pi rho when a set is that large and that central.
+// Each boundary is partitioned into cells (a piece of the boundary times a heading interval, its
+// positions inside a disk; CellGeometry), every entry lies in some cell, and EdgeLowerBound
+// bounds the Dubins distance between any two cells from below. The least total over orders and
+// cells (the relaxed generalized TSP, solved exactly by best-first search; its least open bound
+// when stopped early) is therefore a lower bound. Refinement splits the cells of the relaxed
+// optimum; a child cell's edges keep at least their parent's bound, so the bound never
+// decreases.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sensepath/bounds/edge_bound.h"
+#include "sensepath/core/options.h"
+#include "sensepath/core/plan_result.h"
+#include "sensepath/core/scenario.h"
+
+namespace sensepath::bounds {
+
+struct TourBoundOptions {
+  int arc_pieces = 4;       ///< pieces of a disk's circle in the first partition
+  int edge_pieces = 1;      ///< pieces of each footprint edge in the first partition
+  int heading_pieces = 4;   ///< heading intervals per boundary piece in the first partition
+  /// Stop once upper / lower - 1 is at most this (with an upper bound given).
+  double gap_tolerance = 1e-3;
+  int max_rounds = 200;     ///< refinement rounds (the stop when no upper bound is given)
+  int max_cells = 3000;     ///< cells over all targets (memory: their edges, max_cells^2)
+  /// States of one relaxed tour search; a search stopped there still gives a valid bound.
+  int64_t max_states = 2000000;
+  EdgeBoundOptions edge;
+
+  void Declare(OptionSet& set);
+  bool IsValid(std::string* error) const;
+};
+
+struct ProgressPoint {
+  double time_s = 0.0;
+  double lower_bound = 0.0;
+  double upper_bound = std::numeric_limits<double>::infinity();
+};
+
+struct TourBound {
+  /// kOk: the gap closed to gap_tolerance (or the start senses every target); otherwise the
+  /// limit that stopped it: kTimeLimit, kStepLimit (rounds, or the free-start cap reached),
+  /// kNodeLimit (cells or search states); kInvalidInput with `message` for bad input.
+  PlanStatus status = PlanStatus::kOk;
+  std::string message;
+  double lower_bound = 0.0;
+  double upper_bound = std::numeric_limits<double>::infinity();
+  std::vector<int> order;  ///< targets in the relaxed optimum's order
+  int rounds = 0;
+  int cells = 0;           ///< live cells at the end
+  std::vector<ProgressPoint> progress;  ///< one point per round that raised the bound
+};
+
+/// Lower bound for `scenario`, refined until the gap to `upper_bound` closes, `time_limit_s`
+/// passes, or a limit of `options` is reached. Never throws.
+TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options = {},
+                         double upper_bound = std::numeric_limits<double>::infinity(),
+                         double time_limit_s = std::numeric_limits<double>::infinity());
+
+}  // namespace sensepath::bounds

@@ -1,0 +1,496 @@
+#include "sensepath/bounds/tour_bound.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+
+#include "sensepath/core/angle.h"
+#include "sensepath/core/error.h"
+#include "sensepath/core/planner.h"
+#include "sensepath/core/sense.h"
+
+namespace sensepath::bounds {
+
+void TourBoundOptions::Declare(OptionSet& set) {
+  set.Add("arc_pieces", &arc_pieces, "pieces of a disk's circle in the first partition", 1, 4096);
+  set.Add("edge_pieces", &edge_pieces, "pieces of each footprint edge in the first partition", 1,
+          4096);
+  set.Add("heading_pieces", &heading_pieces,
+          "heading intervals per boundary piece in the first partition", 1, 4096);
+  set.Add("gap_tolerance", &gap_tolerance, "stop once upper / lower - 1 is at most this", 0.0,
+          1.0);
+  set.Add("max_rounds", &max_rounds, "refinement rounds at most", 1, 100000000);
+  set.Add("max_cells", &max_cells, "cells over all targets at most", 1, 100000);
+  set.Add("max_states", &max_states, "states of one relaxed tour search at most", 1,
+          int64_t{1} << 40);
+  edge.Declare(set);
+}
+
+bool TourBoundOptions::IsValid(std::string* error) const { return edge.IsValid(error); }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One target's sensing set: a disk of positions (any heading) or a footprint seen from the
+// target.
+struct SensingSet {
+  int target = 0;
+  Eigen::Vector2d t;
+  double disk_radius = 0.0;  // > 0: a disk (region or disk sensor)
+};
+
+// A cell in the parameters of its boundary piece, with its geometry (CellGeometry).
+struct Piece {
+  int set = -1;     // -1: the start pose
+  int edge = -1;    // footprint edge, -1 for a disk
+  double u0 = 0.0, u1 = 0.0;  // disk: circle angles; footprint: parameter along the edge
+  double h0 = 0.0, h1 = 0.0;  // headings
+  int parent = -1;
+  bool alive = true;
+  Cell cell;
+};
+
+class Relaxation {
+ public:
+  Relaxation(const Scenario& s, const TourBoundOptions& o) : scenario_(s), options_(o) {
+    rho_ = s.vehicle.turn_radius;
+    for (size_t i = 0; i < s.targets.size(); ++i) {
+      if (!s.free_start && SensedAt(s, i, s.start)) continue;  // the start senses it
+      SensingSet set;
+      set.target = static_cast<int>(i);
+      set.t = s.targets[i];
+      if (s.region(i) > 0.0)
+        set.disk_radius = s.region(i);
+      else if (s.sensor.is_disk())
+        set.disk_radius = s.sensor.radius();
+      sets_.push_back(set);
+    }
+    // Every angle of the partition is measured from a direction that turns with the scenario.
+    double ref = s.start.heading;
+    if (s.free_start) {
+      ref = 0.0;
+      if (s.targets.size() >= 2) {
+        const Eigen::Vector2d d = s.targets[1] - s.targets[0];
+        if (d.norm() > 0.0) ref = std::atan2(d.y(), d.x());
+      }
+    }
+    // A closed tour with a free start that never leaves a set is not bounded by its entries.
+    // It fits in the set's positions only if their reach is at least rho, and it meets every
+    // other set, so their position disks must all meet (header).
+    const auto reach = [&s](const SensingSet& set) {
+      return set.disk_radius > 0.0 ? set.disk_radius : s.sensor.reach();
+    };
+    for (const SensingSet& set : sets_) {
+      if (!s.free_start || reach(set) < rho_) continue;
+      bool meets_all = true;
+      for (const SensingSet& other : sets_)
+        meets_all = meets_all && (other.t - set.t).norm() <= reach(set) + reach(other);
+      if (meets_all) cap_ = kTwoPi * rho_;
+    }
+    if (!s.free_start) {
+      Piece start;
+      start.h0 = start.h1 = s.start.heading;
+      start.cell = {s.start.position(), 0.0, s.start.heading, 0.0};
+      start_ = AddPiece(start);
+    }
+    for (int k = 0; k < static_cast<int>(sets_.size()); ++k) InitialPieces(k, ref);
+  }
+
+  int sets() const { return static_cast<int>(sets_.size()); }
+  int live_cells() const {
+    int n = 0;
+    for (const Piece& p : pieces_) n += p.alive && p.set >= 0;
+    return n;
+  }
+  int total_pieces() const { return static_cast<int>(pieces_.size()); }
+  double cap() const { return cap_; }
+  /// The target whose sensing set holds a piece.
+  int PieceTarget(int piece) const { return sets_[pieces_[piece].set].target; }
+
+  // Computes the edges of every piece that has none yet.
+  void ComputeEdges() {
+    const int n = total_pieces();
+    for (int i = 0; i < n; ++i) weights_[i].resize(n, kInf);
+    for (int i = computed_; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        if (j < computed_ || j >= i) {
+          SetEdge(i, j);
+          if (j != i) SetEdge(j, i);
+        }
+      }
+    computed_ = n;
+  }
+
+  // Splits a piece in two along its widest parameter (heading width in rho or the boundary
+  // piece's length); returns false when the cap on cells is reached.
+  bool Split(int index) {
+    if (live_cells() + 1 > options_.max_cells) return false;
+    const Piece parent = pieces_[index];
+    const SensingSet& set = sets_[parent.set];
+    const double heading_len = rho_ * (parent.h1 - parent.h0);
+    double boundary_len;
+    if (set.disk_radius > 0.0) {
+      boundary_len = set.disk_radius * (parent.u1 - parent.u0);
+    } else {
+      const auto& v = scenario_.sensor.vertices();
+      boundary_len = (v[(parent.edge + 1) % v.size()] - v[parent.edge]).norm() * (parent.u1 - parent.u0);
+    }
+    Piece a = parent, b = parent;
+    a.parent = b.parent = index;
+    if (heading_len >= boundary_len) {
+      a.h1 = b.h0 = 0.5 * (parent.h0 + parent.h1);
+    } else {
+      a.u1 = b.u0 = 0.5 * (parent.u0 + parent.u1);
+    }
+    pieces_[index].alive = false;
+    for (Piece* c : {&a, &b}) {
+      if (set.disk_radius > 0.0) {
+        // Entry headings of the child's arc: into the disk or along it.
+        c->h0 = std::max(c->h0, c->u0 + 0.5 * kPi);
+        c->h1 = std::min(c->h1, c->u1 + 1.5 * kPi);
+        if (c->h0 > c->h1) continue;  // no entry configuration
+      }
+      AddPiece(*c);
+    }
+    return true;
+  }
+
+  struct Solution {
+    double lower = 0.0;
+    bool complete = false;   // the search finished (lower is the relaxed optimum)
+    bool stopped_by_time = false;
+    std::vector<int> pieces;  // the relaxed optimum's (or best partial) pieces, start excluded
+  };
+
+  // The relaxed generalized TSP by best-first search over (first piece, visited sets, last
+  // piece) with an admissible completion bound: every set still to visit is entered once, by
+  // an edge no shorter than its least incoming one, and a closed tour's last edge enters the
+  // start (or the first set).
+  Solution Solve(const Clock::time_point& deadline) const;
+
+ private:
+  int AddPiece(Piece p) {
+    if (p.set >= 0) p.cell = CellGeometry(p);
+    pieces_.push_back(p);
+    weights_.emplace_back();
+    return static_cast<int>(pieces_.size()) - 1;
+  }
+
+  void SetEdge(int from, int to) {
+    const Piece& a = pieces_[from];
+    const Piece& b = pieces_[to];
+    double w = kInf;
+    // Edges join cells of different sets, and a cell to the start only when the tour closes.
+    if (a.alive && b.alive && a.set != b.set && (b.set >= 0 || scenario_.closed())) {
+      w = EdgeLowerBound(a.cell, b.cell, rho_, options_.edge);
+      // A cell's edges are never below its parent's: its configurations are its parent's.
+      for (const int x : {from, a.parent})
+        for (const int y : {to, b.parent})
+          if (x >= 0 && y >= 0 && (x != from || y != to) &&
+              y < static_cast<int>(weights_[x].size()) && weights_[x][y] < kInf)
+            w = std::max(w, weights_[x][y]);
+    }
+    weights_[from][to] = w;
+  }
+
+  void InitialPieces(int k, double ref) {
+    const SensingSet& set = sets_[k];
+    const int nh = options_.heading_pieces;
+    if (set.disk_radius > 0.0) {
+      const int na = options_.arc_pieces;
+      for (int a = 0; a < na; ++a) {
+        const double u0 = ref + kTwoPi * a / na, u1 = ref + kTwoPi * (a + 1) / na;
+        // Entry headings: within pi/2 of the inward normal at some point of the arc.
+        const double lo = u0 + 0.5 * kPi, hi = u1 + 1.5 * kPi;
+        for (int h = 0; h < nh; ++h) {
+          Piece p;
+          p.set = k;
+          p.u0 = u0;
+          p.u1 = u1;
+          p.h0 = lo + (hi - lo) * h / nh;
+          p.h1 = lo + (hi - lo) * (h + 1) / nh;
+          AddPiece(p);
+        }
+      }
+      return;
+    }
+    const int edges = static_cast<int>(scenario_.sensor.vertices().size());
+    const int ne = options_.edge_pieces;
+    for (int e = 0; e < edges; ++e)
+      for (int a = 0; a < ne; ++a)
+        for (int h = 0; h < nh; ++h) {
+          Piece p;
+          p.set = k;
+          p.edge = e;
+          p.u0 = static_cast<double>(a) / ne;
+          p.u1 = static_cast<double>(a + 1) / ne;
+          p.h0 = ref + kTwoPi * h / nh;
+          p.h1 = ref + kTwoPi * (h + 1) / nh;
+          AddPiece(p);
+        }
+  }
+
+  // The disk of positions and the heading interval of a piece.
+  //  * Disk of radius r about t, arc of half-angle h <= pi/2 about angle m: inside the disk of
+  //    centre t + r cos(h) u(m) and radius r sin(h) (the chord's disk), else the whole disk.
+  //  * Footprint: the target at body point b on edge piece [b0, b1] and heading psi in
+  //    [psi_m - w/2, psi_m + w/2] puts the vehicle at p = t - R(psi) b, and
+  //    |R(psi) b - R(psi_m) b_m| <= |b - b_m| + 2 sin(w/4) |b_m|.
+  Cell CellGeometry(const Piece& p) const {
+    const SensingSet& set = sets_[p.set];
+    Cell c;
+    c.heading_lo = p.h0;
+    c.heading_width = std::min(p.h1 - p.h0, kTwoPi);
+    if (set.disk_radius > 0.0) {
+      const double h = 0.5 * (p.u1 - p.u0), m = 0.5 * (p.u0 + p.u1);
+      if (h <= 0.5 * kPi) {
+        c.center = set.t + set.disk_radius * std::cos(h) * Eigen::Vector2d(std::cos(m), std::sin(m));
+        c.radius = set.disk_radius * std::sin(h);
+      } else {
+        c.center = set.t;
+        c.radius = set.disk_radius;
+      }
+    } else {
+      const auto& v = scenario_.sensor.vertices();
+      const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
+      const double um = 0.5 * (p.u0 + p.u1);
+      const Eigen::Vector2d bm = a + um * (b - a);
+      const double w = p.h1 - p.h0, psi = 0.5 * (p.h0 + p.h1);
+      const Pose at{0.0, 0.0, psi};
+      c.center = set.t - at.ToWorld(bm);
+      c.radius = 0.5 * (p.u1 - p.u0) * (b - a).norm() + 2.0 * std::sin(std::min(0.25 * w, 0.5 * kPi)) * bm.norm();
+    }
+    c.radius *= 1.0 + 1e-12;
+    return c;
+  }
+
+  const Scenario& scenario_;
+  const TourBoundOptions& options_;
+  double rho_ = 1.0;
+  double cap_ = kInf;
+  std::vector<SensingSet> sets_;
+  std::vector<Piece> pieces_;
+  std::vector<std::vector<double>> weights_;
+  int computed_ = 0;
+  int start_ = -1;
+};
+
+Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const {
+  Solution sol;
+  const int m = sets();
+  if (m == 0) {
+    sol.complete = true;
+    return sol;
+  }
+  const bool closed = scenario_.closed();
+  std::vector<std::vector<int>> members(m);
+  for (int i = 0; i < total_pieces(); ++i)
+    if (pieces_[i].alive && pieces_[i].set >= 0) members[pieces_[i].set].push_back(i);
+  // Least edge into each set, and into the start.
+  std::vector<double> in_min(m, kInf);
+  double in_start = kInf;
+  for (int i = 0; i < total_pieces(); ++i) {
+    if (!pieces_[i].alive) continue;
+    for (int j = 0; j < total_pieces(); ++j) {
+      if (!pieces_[j].alive) continue;
+      const double w = weights_[i][j];
+      if (pieces_[j].set >= 0)
+        in_min[pieces_[j].set] = std::min(in_min[pieces_[j].set], w);
+      else
+        in_start = std::min(in_start, w);
+    }
+  }
+  int first_set = -1;  // free start: the tour is taken to begin at this set's entry
+  if (scenario_.free_start) {
+    first_set = 0;
+    for (int k = 1; k < m; ++k)
+      if (members[k].size() < members[first_set].size()) first_set = k;
+  }
+  const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
+
+  struct Node {
+    double g, f;
+    int parent;
+    int piece;    // last piece
+    int first;    // free start: the first piece
+    uint64_t mask;
+    bool done;    // closed: the return edge is included
+  };
+  std::vector<Node> nodes;
+  auto better = [&nodes](int a, int b) { return nodes[a].f > nodes[b].f; };
+  std::priority_queue<int, std::vector<int>, decltype(better)> open(better);
+  struct Key {
+    uint64_t mask;
+    int piece, first;
+    bool operator==(const Key& o) const { return mask == o.mask && piece == o.piece && first == o.first; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return std::hash<uint64_t>()(k.mask * 0x9E3779B97F4A7C15ull ^ (uint64_t(k.piece) << 20) ^ uint64_t(k.first));
+    }
+  };
+  std::unordered_map<Key, double, KeyHash> best_g;
+  auto heuristic = [&](uint64_t mask) {
+    double h = 0.0;
+    for (int k = 0; k < m; ++k)
+      if (!(mask >> k & 1)) h += in_min[k];
+    if (closed) h += scenario_.free_start ? in_min[first_set] : in_start;
+    return h;
+  };
+  auto push = [&](double g, int parent, int piece, int first, uint64_t mask, bool done) {
+    if (!(g < kInf)) return;
+    if (!done) {
+      auto [it, inserted] = best_g.try_emplace(Key{mask, piece, first}, g);
+      if (!inserted) {
+        if (it->second <= g) return;
+        it->second = g;
+      }
+    }
+    const double f = done ? g : g + heuristic(mask);
+    if (!(f < kInf)) return;
+    nodes.push_back({g, f, parent, piece, first, mask, done});
+    open.push(static_cast<int>(nodes.size()) - 1);
+  };
+  if (scenario_.free_start) {
+    for (int p : members[first_set]) push(0.0, -1, p, p, uint64_t{1} << first_set, m == 1);
+  } else {
+    push(0.0, -1, start_, -1, 0, false);
+  }
+  int64_t pops = 0;
+  while (!open.empty()) {
+    const int id = open.top();
+    const Node node = nodes[id];
+    if (node.done || (!closed && node.mask == full)) {
+      sol.lower = node.f;
+      sol.complete = true;
+      for (int k = id; k >= 0; k = nodes[k].parent)
+        if (pieces_[nodes[k].piece].set >= 0 &&
+            (nodes[k].parent < 0 || nodes[nodes[k].parent].piece != nodes[k].piece))
+          sol.pieces.push_back(nodes[k].piece);
+      std::reverse(sol.pieces.begin(), sol.pieces.end());
+      return sol;
+    }
+    if (static_cast<int64_t>(nodes.size()) >= options_.max_states ||
+        ((++pops & 1023) == 0 && Clock::now() > deadline)) {
+      sol.stopped_by_time = Clock::now() > deadline;
+      sol.lower = node.f;  // no completion of any open node is shorter
+      for (int k = id; k >= 0; k = nodes[k].parent)
+        if (pieces_[nodes[k].piece].set >= 0) sol.pieces.push_back(nodes[k].piece);
+      std::reverse(sol.pieces.begin(), sol.pieces.end());
+      return sol;
+    }
+    open.pop();
+    {
+      auto it = best_g.find(Key{node.mask, node.piece, node.first});
+      if (it != best_g.end() && it->second < node.g) continue;  // superseded
+    }
+    if (node.mask == full) {  // closed: return to the start or the first piece
+      const int to = scenario_.free_start ? node.first : start_;
+      push(node.g + weights_[node.piece][to], id, to, node.first, node.mask, true);
+      continue;
+    }
+    for (int k = 0; k < m; ++k) {
+      if (node.mask >> k & 1) continue;
+      for (int p : members[k])
+        push(node.g + weights_[node.piece][p], id, p, node.first, node.mask | (uint64_t{1} << k),
+             false);
+    }
+  }
+  // Nothing reachable: every completion is infinite (cannot happen with finite edges).
+  sol.lower = kInf;
+  sol.complete = true;
+  return sol;
+}
+
+}  // namespace
+
+TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options,
+                         double upper_bound, double time_limit_s) {
+  TourBound out;
+  out.upper_bound = upper_bound;
+  const auto t0 = Clock::now();
+  try {
+    scenario.Validate();
+  } catch (const InputError& e) {
+    out.status = PlanStatus::kInvalidInput;
+    out.message = e.what();
+    return out;
+  }
+  if (const std::string error = OptionsError(options); !error.empty()) {
+    out.status = PlanStatus::kInvalidInput;
+    out.message = "bound: " + error;
+    return out;
+  }
+  if (!(time_limit_s > 0.0)) {
+    out.status = PlanStatus::kInvalidInput;
+    out.message = "bound: time limit must be positive";
+    return out;
+  }
+  if (scenario.targets.size() > 63) {
+    out.status = PlanStatus::kInvalidInput;
+    out.message = "bound: at most 63 targets";
+    return out;
+  }
+  const auto deadline = std::isfinite(time_limit_s)
+                            ? t0 + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(time_limit_s))
+                            : Clock::time_point::max();
+  const auto elapsed = [&t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  Relaxation relax(scenario, options);
+  const double gap_target = 1.0 + options.gap_tolerance;
+  for (;;) {
+    relax.ComputeEdges();
+    const auto sol = relax.Solve(deadline);
+    ++out.rounds;
+    const double lower = std::min(sol.lower, relax.cap());
+    if (lower > out.lower_bound || out.progress.empty()) {
+      out.lower_bound = std::max(out.lower_bound, lower);
+      out.order.clear();
+      for (int p : sol.pieces) out.order.push_back(relax.PieceTarget(p));
+      out.progress.push_back({elapsed(), out.lower_bound, upper_bound});
+    }
+    if (upper_bound <= out.lower_bound * gap_target) {
+      out.status = PlanStatus::kOk;
+      break;
+    }
+    if (relax.sets() == 0) {  // the start senses every target: the empty path is optimal
+      out.status = PlanStatus::kOk;
+      break;
+    }
+    if (sol.stopped_by_time || Clock::now() > deadline) {
+      out.status = PlanStatus::kTimeLimit;
+      break;
+    }
+    if (!sol.complete) {
+      out.status = PlanStatus::kNodeLimit;
+      out.message = "bound: max_states reached";
+      break;
+    }
+    if (sol.lower >= relax.cap()) {
+      out.status = PlanStatus::kStepLimit;
+      out.message = "bound: capped at 2 pi turn radii (a sensing set can hold a whole closed tour)";
+      break;
+    }
+    if (out.rounds >= options.max_rounds) {
+      out.status = PlanStatus::kStepLimit;
+      out.message = "bound: max_rounds reached";
+      break;
+    }
+    bool split = true;
+    for (int p : sol.pieces) split = relax.Split(p) && split;
+    if (!split) {
+      out.status = PlanStatus::kNodeLimit;
+      out.message = "bound: max_cells reached";
+      break;
+    }
+  }
+  out.cells = relax.live_cells();
+  return out;
+}
+
+}  // namespace sensepath::bounds

@@ -1,0 +1,186 @@
+// The edge lower bound between cells against the exact Dubins lengths of dubins/: never above
+// the least length found by dense sampling of the two cells, equal to the point-to-point length
+// for point cells, close to it for tiny cells, and no lower for a smaller cell.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <Eigen/Geometry>
+#include <random>
+
+#include "sensepath/bounds/edge_bound.h"
+#include "sensepath/core/angle.h"
+#include "sensepath/dubins/dubins_path.h"
+
+namespace sensepath::bounds {
+namespace {
+
+using dubins::DubinsShortestLength;
+
+Cell RandomCell(std::mt19937_64& rng, double rho, double max_radius, double max_width) {
+  std::uniform_real_distribution<double> pos(-4.0 * rho, 4.0 * rho), unit(0.0, 1.0),
+      ang(-kPi, kPi);
+  Cell c;
+  c.center = {pos(rng), pos(rng)};
+  c.radius = max_radius * unit(rng) * unit(rng);
+  c.heading_lo = ang(rng);
+  c.heading_width = max_width * unit(rng);
+  return c;
+}
+
+// Positions on a polar grid of the disk (centre, rings, boundary) and headings across the
+// interval, both ends included.
+std::vector<Pose> Samples(const Cell& c, int rings, int spokes, int headings) {
+  std::vector<Eigen::Vector2d> points = {c.center};
+  if (c.radius > 0.0) {
+    for (int i = 1; i <= rings; ++i)
+      for (int k = 0; k < spokes; ++k) {
+        const double a = kTwoPi * (k + 0.5 * (i % 2)) / spokes;
+        points.push_back(c.center + c.radius * i / rings * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+  }
+  std::vector<Pose> out;
+  const int nh = c.heading_width > 0.0 ? headings : 1;
+  for (const auto& p : points)
+    for (int h = 0; h < nh; ++h) {
+      const double t = nh == 1 ? 0.0 : static_cast<double>(h) / (nh - 1);
+      out.push_back({p.x(), p.y(), c.heading_lo + t * c.heading_width});
+    }
+  return out;
+}
+
+double SampledMinimum(const Cell& a, const Cell& b, double rho, int rings, int spokes,
+                      int headings) {
+  double best = std::numeric_limits<double>::infinity();
+  const auto from = Samples(a, rings, spokes, headings);
+  const auto to = Samples(b, rings, spokes, headings);
+  for (const Pose& p : from)
+    for (const Pose& q : to) best = std::min(best, DubinsShortestLength(p, q, rho));
+  return best;
+}
+
+TEST(EdgeBound, PointCellsGiveThePointToPointDubinsLength) {
+  std::mt19937_64 rng(11);
+  for (const double rho : {1.0, 0.25, 1700.0}) {
+    for (int i = 0; i < 3000; ++i) {
+      Cell a = RandomCell(rng, rho, 0.0, 0.0), b = RandomCell(rng, rho, 0.0, 0.0);
+      if (i % 10 == 0) b.center = a.center;                     // coincident positions
+      if (i % 7 == 0) b.heading_lo = a.heading_lo;              // equal headings
+      if (i % 13 == 0) b.center = a.center + 2.0 * rho * Eigen::Vector2d(std::cos(a.heading_lo), std::sin(a.heading_lo));
+      const double exact = DubinsShortestLength(Pose{a.center.x(), a.center.y(), a.heading_lo},
+                                                Pose{b.center.x(), b.center.y(), b.heading_lo}, rho);
+      const double lb = IntervalLowerBound(a, b, rho);
+      ASSERT_LE(lb, exact + 1e-9 * rho) << i;
+      ASSERT_NEAR(lb, exact, 1e-6 * rho) << i;
+      ASSERT_NEAR(EdgeLowerBound(a, b, rho), lb, 1e-6 * rho) << i;
+    }
+  }
+}
+
+TEST(EdgeBound, NeverAboveTheSampledMinimumOverTheCells) {
+  std::mt19937_64 rng(12);
+  const double rho = 1.0;
+  int tight = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double max_width = i % 4 == 0 ? 0.0 : (i % 4 == 1 ? 0.3 : kPi);
+    const Cell a = RandomCell(rng, rho, i % 3 == 0 ? 0.0 : 0.8, max_width);
+    const Cell b = RandomCell(rng, rho, 0.8, max_width);
+    const double sampled = SampledMinimum(a, b, rho, 2, 8, 7);
+    const double interval = IntervalLowerBound(a, b, rho);
+    const double lb = EdgeLowerBound(a, b, rho);
+    ASSERT_LE(interval, lb + 1e-12) << i;  // splitting never lowers the bound
+    ASSERT_LE(lb, sampled + 1e-9) << i << " sampled " << sampled;
+    if (lb >= sampled - 0.25 * rho) ++tight;
+  }
+  // Sampling is coarse and the default splits few, so the bound is often below the sampled
+  // minimum; it is not a trivial bound.
+  EXPECT_GT(tight, 150);
+}
+
+TEST(EdgeBound, NeverAboveTheSampledMinimumForLargeCells) {
+  // Whole heading circles and disks of a few turn radii, where every word's existence changes
+  // inside the box.
+  std::mt19937_64 rng(13);
+  const double rho = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const Cell a = RandomCell(rng, rho, 3.0, kTwoPi);
+    const Cell b = RandomCell(rng, rho, 3.0, kTwoPi);
+    ASSERT_LE(EdgeLowerBound(a, b, rho), SampledMinimum(a, b, rho, 2, 10, 10) + 1e-9) << i;
+  }
+}
+
+TEST(EdgeBound, TinyCellsApproachThePointToPointLength) {
+  std::mt19937_64 rng(14);
+  const double rho = 1.0;
+  for (int i = 0; i < 2000; ++i) {
+    Cell a = RandomCell(rng, rho, 0.0, 0.0), b = RandomCell(rng, rho, 0.0, 0.0);
+    const double exact = DubinsShortestLength(Pose{a.center.x(), a.center.y(), a.heading_lo},
+                                              Pose{b.center.x(), b.center.y(), b.heading_lo}, rho);
+    a.radius = b.radius = 1e-7 * rho;
+    a.heading_width = b.heading_width = 1e-7;
+    const double lb = EdgeLowerBound(a, b, rho);
+    ASSERT_LE(lb, exact + 1e-9);
+    // A Dubins length can jump by a full turn at some configurations; random ones are not there.
+    ASSERT_GE(lb, exact - 1e-4 * rho) << i;
+  }
+}
+
+TEST(EdgeBound, ZeroWidthHeadingsAreTheIntervalPointCase) {
+  // A heading interval of width 0 is the interval-point case: the bound lies between that of
+  // any interval containing the heading and the sampled minimum with the heading fixed.
+  std::mt19937_64 rng(15);
+  const double rho = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    Cell a = RandomCell(rng, rho, 0.5, 1.0), b = RandomCell(rng, rho, 0.5, 1.0);
+    Cell a0 = a, b0 = b;
+    a0.heading_lo += 0.5 * a.heading_width;
+    a0.heading_width = 0.0;
+    b0.heading_lo += 0.25 * b.heading_width;
+    b0.heading_width = 0.0;
+    const double point = EdgeLowerBound(a0, b0, rho);
+    ASSERT_LE(point, SampledMinimum(a0, b0, rho, 4, 12, 1) + 1e-9) << i;
+    ASSERT_GE(point, EdgeLowerBound(a, b, rho) - EdgeBoundOptions{}.tolerance_rt * rho) << i;
+  }
+}
+
+TEST(EdgeBound, ShrinkingACellDoesNotLowerTheBound) {
+  // Run to its tolerance, the bound of a sub-cell is at most that tolerance below the cell's.
+  std::mt19937_64 rng(16);
+  const double rho = 1.0;
+  EdgeBoundOptions o;
+  o.max_splits = 20000;
+  o.tolerance_rt = 1e-2;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 40; ++i) {
+    const Cell a = RandomCell(rng, rho, 0.2, 0.4), b = RandomCell(rng, rho, 0.2, 0.4);
+    Cell sa = a, sb = b;
+    sa.heading_lo += 0.5 * unit(rng) * a.heading_width;
+    sa.heading_width *= 0.5;
+    sb.radius *= 0.5;
+    sb.center += 0.5 * b.radius * Eigen::Vector2d(std::cos(7.0 * i), std::sin(7.0 * i));
+    ASSERT_GE(EdgeLowerBound(sa, sb, rho, o), EdgeLowerBound(a, b, rho, o) - o.tolerance_rt * rho)
+        << i;
+  }
+}
+
+TEST(EdgeBound, InvariantUnderScaleTranslationAndRotation) {
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 200; ++i) {
+    const Cell a = RandomCell(rng, 1.0, 0.7, 1.0), b = RandomCell(rng, 1.0, 0.7, 1.0);
+    const double base = EdgeLowerBound(a, b, 1.0);
+    const double scale = 1700.0, turn = 0.7;
+    const Eigen::Vector2d shift(123.0, -456.0);
+    const Eigen::Matrix2d rot = Eigen::Rotation2Dd(turn).toRotationMatrix();
+    Cell ta = a, tb = b;
+    for (Cell* c : {&ta, &tb}) {
+      c->center = scale * (rot * c->center) + shift;
+      c->radius *= scale;
+      c->heading_lo += turn;
+    }
+    EXPECT_NEAR(EdgeLowerBound(ta, tb, scale) / scale, base, 2e-3) << i;
+  }
+}
+
+}  // namespace
+}  // namespace sensepath::bounds

@@ -1,0 +1,207 @@
+// The tour lower bound against what is known to be no shorter than the optimum: the path of
+// every registered planner, a brute-force chain of Dubins paths through a fine grid of sensing
+// configurations, and OptimalDTSPN's published upper bounds; and its own properties: it never
+// decreases under refinement and is the same, in turning radii, for a similar scenario.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sensepath/bounds/tour_bound.h"
+#include "sensepath/core/angle.h"
+#include "sensepath/dubins/dubins_path.h"
+#include "sensepath/experiments/builtin.h"
+#include "support/dtspn.h"
+#include "support/scenarios.h"
+
+namespace sensepath::bounds {
+namespace {
+
+using dubins::DubinsShortestLength;
+
+// Scenarios small enough for every planner: the thesis world, and the demo with disk sensing,
+// closed tours and a free start.
+std::vector<Scenario> SmallScenarios() {
+  std::vector<Scenario> out = testing::ThesisScenarios(2, 2, 5);
+  for (const Scenario& s : testing::ThesisScenarios(3, 2, 9)) out.push_back(s);
+  const Scenario demo = experiments::DemoScenario();
+  out.push_back(demo);
+  Scenario s = demo;
+  s.sensor = Footprint::Disk(0.35 * demo.vehicle.turn_radius);
+  out.push_back(s);
+  s = demo;
+  s.regions = {0.2 * demo.vehicle.turn_radius, 0.0, 0.3 * demo.vehicle.turn_radius};
+  out.push_back(s);
+  s = demo;
+  s.tour = Tour::kClosed;
+  out.push_back(s);
+  s.free_start = true;
+  s.start = {};
+  out.push_back(s);
+  return out;
+}
+
+TourBoundOptions Quick() {
+  TourBoundOptions o;
+  o.max_rounds = 12;
+  return o;
+}
+
+TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
+  const auto registry = experiments::BuiltinRegistry();
+  int compared = 0;
+  for (const Scenario& s : SmallScenarios()) {
+    const TourBound b = TourLowerBound(s, Quick());
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    for (const auto& e : registry.entries()) {
+      if (!e.capabilities.Missing(s).empty()) continue;
+      PlanOptions po;
+      po.time_limit_s = 5.0;
+      const PlanResult r = registry.Create(e.name)->Plan(s, po);
+      if (!r.usable()) continue;
+      ++compared;
+      // Planners sense with a 1e-6 slack on the footprint's edges (core/sense.h).
+      EXPECT_LE(b.lower_bound, r.length * (1.0 + 1e-9) + 1e-5) << e.name << " on " << s.id;
+    }
+  }
+  EXPECT_GT(compared, 40);
+}
+
+// The shortest chain of Dubins paths from the start through one grid configuration on the
+// boundary of each disk region, over every order (1-2 targets): a path that senses every target,
+// so no shorter than the optimum.
+double BruteForceDisks(const Scenario& s, int angles, int headings) {
+  const double rho = s.vehicle.turn_radius;
+  std::vector<std::vector<Pose>> grid(s.targets.size());
+  for (size_t i = 0; i < s.targets.size(); ++i) {
+    const double r = s.region(i);
+    for (int a = 0; a < angles; ++a) {
+      const double phi = kTwoPi * a / angles;
+      for (int h = 0; h < headings; ++h)
+        grid[i].push_back({s.targets[i].x() + r * std::cos(phi), s.targets[i].y() + r * std::sin(phi),
+                           kTwoPi * h / headings});
+    }
+  }
+  std::vector<int> order(s.targets.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    // Dynamic programme along the order over grid configurations.
+    std::vector<double> cost;
+    for (const Pose& q : grid[order[0]]) cost.push_back(DubinsShortestLength(s.start, q, rho));
+    for (size_t k = 1; k < order.size(); ++k) {
+      std::vector<double> next(grid[order[k]].size(), std::numeric_limits<double>::infinity());
+      for (size_t j = 0; j < next.size(); ++j)
+        for (size_t i = 0; i < cost.size(); ++i)
+          next[j] = std::min(next[j], cost[i] + DubinsShortestLength(grid[order[k - 1]][i],
+                                                                     grid[order[k]][j], rho));
+      cost = next;
+    }
+    if (s.closed())
+      for (size_t i = 0; i < cost.size(); ++i)
+        cost[i] += DubinsShortestLength(grid[order.back()][i], s.start, rho);
+    best = std::min(best, *std::min_element(cost.begin(), cost.end()));
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
+}
+
+TEST(TourBound, NeverAboveABruteForceGridOptimumOnTinyInstances) {
+  for (int k = 0; k < 6; ++k) {
+    Scenario s;
+    s.vehicle.turn_radius = 1.0;
+    s.start = {0.0, 0.0, 0.3 * k};
+    s.tour = k % 2 ? Tour::kClosed : Tour::kOpen;
+    s.targets = {{2.0 + 0.5 * k, 1.0 - 0.4 * k}};
+    s.regions = {0.3 + 0.1 * k};
+    if (k >= 2) {
+      s.targets.push_back({-1.0 + 0.3 * k, 2.5});
+      s.regions.push_back(0.5);
+    }
+    const double grid = BruteForceDisks(s, 24, 24);
+    TourBoundOptions o;
+    o.max_rounds = 40;
+    const TourBound b = TourLowerBound(s, o, grid);
+    EXPECT_LE(b.lower_bound, grid + 1e-9) << k;
+    EXPECT_GT(b.lower_bound, 0.5 * grid) << k;  // and not a trivial bound
+  }
+}
+
+TEST(TourBound, NeverDecreasesUnderRefinement) {
+  for (const Scenario& s : SmallScenarios()) {
+    double previous = 0.0;
+    for (const int rounds : {1, 3, 6, 10}) {
+      TourBoundOptions o;
+      o.max_rounds = rounds;
+      const TourBound b = TourLowerBound(s, o);
+      EXPECT_GE(b.lower_bound, previous) << s.id << " rounds " << rounds;
+      previous = b.lower_bound;
+      for (size_t k = 1; k < b.progress.size(); ++k)
+        EXPECT_GE(b.progress[k].lower_bound, b.progress[k - 1].lower_bound);
+    }
+  }
+}
+
+Scenario Similar(const Scenario& s, double scale, double turn, const Eigen::Vector2d& shift) {
+  const Eigen::Matrix2d rot = Eigen::Rotation2Dd(turn).toRotationMatrix();
+  Scenario t = s;
+  t.vehicle.turn_radius *= scale;
+  for (auto& p : t.targets) p = scale * (rot * p) + shift;
+  for (auto& r : t.regions) r *= scale;
+  const Eigen::Vector2d start = scale * (rot * s.start.position()) + shift;
+  t.start = {start.x(), start.y(), s.start.heading + turn};
+  if (s.free_start) t.start = {};
+  if (s.sensor.is_disk()) {
+    t.sensor = Footprint::Disk(scale * s.sensor.radius());
+  } else {
+    std::vector<Eigen::Vector2d> v = s.sensor.vertices();
+    for (auto& p : v) p *= scale;
+    t.sensor = Footprint::Polygon(v);
+  }
+  return t;
+}
+
+TEST(TourBound, SameInTurningRadiiForAScaledTranslatedRotatedScenario) {
+  // The first relaxation is the same problem in turning radii, so its bound is the same up to
+  // rounding. Refinement splits the cells of the relaxed optimum, and where two relaxed tours tie
+  // to rounding the two scenarios may split different cells: the refined bounds are both valid
+  // and close, not equal.
+  TourBoundOptions first;
+  first.max_rounds = 1;
+  for (const Scenario& s : SmallScenarios()) {
+    const Scenario t = Similar(s, 0.37, 1.1, {-250.0, 900.0});
+    const double rs = s.vehicle.turn_radius, rt = t.vehicle.turn_radius;
+    const double base = TourLowerBound(s, first).lower_bound / rs;
+    EXPECT_NEAR(TourLowerBound(t, first).lower_bound / rt, base, 1e-7 * (1.0 + base)) << s.id;
+    const double refined = TourLowerBound(s, Quick()).lower_bound / rs;
+    EXPECT_NEAR(TourLowerBound(t, Quick()).lower_bound / rt, refined, 0.05 * refined) << s.id;
+  }
+}
+
+TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
+  for (const auto& tour : testing::ReadDtspnTours()) {
+    const Scenario s = testing::DtspnScenario(tour);
+    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 3.0);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    EXPECT_LE(b.lower_bound, tour.upper_bound) << tour.name;
+    EXPECT_GT(b.lower_bound, 0.5 * tour.upper_bound) << tour.name;
+    std::printf("%s: lower %.4f (reference lower %.4f, upper %.4f) in %d rounds, %d cells\n",
+                tour.name.c_str(), b.lower_bound, tour.lower_bound, tour.upper_bound, b.rounds,
+                b.cells);
+  }
+}
+
+TEST(TourBound, BadInputIsInvalidInput) {
+  Scenario s = experiments::DemoScenario();
+  s.vehicle.turn_radius = -1.0;
+  EXPECT_EQ(TourLowerBound(s).status, PlanStatus::kInvalidInput);
+  TourBoundOptions o;
+  o.arc_pieces = 0;
+  const TourBound b = TourLowerBound(experiments::DemoScenario(), o);
+  EXPECT_EQ(b.status, PlanStatus::kInvalidInput);
+  EXPECT_NE(b.message.find("arc_pieces"), std::string::npos) << b.message;
+}
+
+}  // namespace
+}  // namespace sensepath::bounds

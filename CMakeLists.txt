@@ -47,6 +47,7 @@ include(cmake/SensepathHelpers.cmake)
 # (touring and linkage also use dubins).
 add_subdirectory(core)
 add_subdirectory(dubins)
+add_subdirectory(bounds)
 add_subdirectory(linkage)
 add_subdirectory(discrete)
 add_subdirectory(touring)

@@ -41,7 +41,8 @@ target_compile_definitions(dubins_test PRIVATE SENSEPATH_TEST_DATA_DIR="${CMAKE_
 # AVX2 run), on any CPU.
 add_test(NAME DubinsKernels.PortableBuild
   COMMAND dubins_test --gtest_filter=DubinsPath.*:DubinsBoundary.*)
-set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPATH_DUBINS_PORTABLE=1)
+set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT
+                     "${SENSEPATH_TEST_ENVIRONMENT};SENSEPATH_DUBINS_PORTABLE=1")
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
@@ -63,4 +64,8 @@ add_dependencies(experiments_cli_test sensepath)
 add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath)
-set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)
+set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT}")
+
+# Every test above with the environment of SENSEPATH_TEST_ENVIRONMENT (caches in the build tree).
+sensepath_set_test_environment()

@@ -118,8 +118,10 @@ PlanResult OptimalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   budget.MarkBest();
 
   // Chunked: growing never copies the nodes, so a search stopped by its time limit does not
-  // overrun it by copying a doubling array of hundreds of megabytes.
-  ChunkedArray<ONode> arena;
+  // overrun it by copying a doubling array of hundreds of megabytes. Small chunks (4096 nodes,
+  // 240 KB from malloc), so that the many tiny searches of one-plan processes do not pay for
+  // zeroing a 2 MB huge page they barely use.
+  ChunkedArray<ONode, 12> arena;
   const auto push = [&arena](const NodeState& state, int32_t parent) {
     arena[arena.Grow()] = ONode{state, parent};
   };

@@ -11,6 +11,10 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "sensepath/core/sense.h"
@@ -22,7 +26,8 @@ constexpr uint8_t kUnreached = 255;
 // Grows the footprint of level 0 (and of a step's sweep) by 1e-9 R_t, so that one table is a
 // lower bound for every footprint whose vertices agree with its own to the cache key's 10 digits.
 constexpr double kFootprintSlack = 1e-9;
-constexpr char kMagic[8] = {'S', 'P', 'V', 'T', 'A', 'B', '0', '1'};
+constexpr char kMagic[8] = {'S', 'P', 'V', 'T', 'A', 'B', '0' + SensingTable::kCodeVersion / 10,
+                            '0' + SensingTable::kCodeVersion % 10};
 
 // Where tables are kept between processes: $SENSEPATH_CACHE_DIR, else $XDG_CACHE_HOME/sensepath,
 // else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off keeps them in memory only.
@@ -39,28 +44,45 @@ std::filesystem::path CacheDir() {
 }  // namespace
 
 bool SensingTable::Load(const std::string& path, const std::string& key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  const bool sized = ::fstat(fd, &st) == 0 && st.st_size > 0;
+  const size_t size = sized ? static_cast<size_t>(st.st_size) : 0;
+  void* p = sized ? ::mmap(nullptr, size, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;
+  ::close(fd);
+  if (p == MAP_FAILED) return false;
+  std::shared_ptr<const void> mapping(p, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+  const char* data = static_cast<const char*>(p);
+  size_t at = 0;
+  auto read = [&](void* out, size_t n) {
+    if (size - at < n) return false;
+    std::memcpy(out, data + at, n);
+    at += n;
+    return true;
+  };
   char magic[8];
   uint64_t key_size = 0, n = 0, bytes = 0;
-  in.read(magic, 8);
-  in.read(reinterpret_cast<char*>(&key_size), sizeof key_size);
-  if (!in || std::string(magic, 8) != std::string(kMagic, 8) || key_size != key.size()) return false;
-  std::string stored(key_size, '\0');
-  in.read(stored.data(), static_cast<std::streamsize>(key_size));
-  if (stored != key) return false;
   int32_t max_level = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  in.read(reinterpret_cast<char*>(&max_level), sizeof max_level);
-  in.read(reinterpret_cast<char*>(state_code_), sizeof state_code_);
-  in.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
-  if (!in || bytes > (uint64_t{1} << 34)) return false;
-  std::vector<uint8_t> levels(bytes);
-  in.read(reinterpret_cast<char*>(levels.data()), static_cast<std::streamsize>(bytes));
-  if (!in) return false;
-  n_ = static_cast<int>(n);
+  int codes[9];
+  if (!read(magic, 8) || std::memcmp(magic, kMagic, 8) != 0 || !read(&key_size, sizeof key_size) ||
+      key_size != key.size() || size - at < key_size || std::memcmp(data + at, key.data(), key_size) != 0)
+    return false;
+  at += key_size;
+  if (!read(&n, sizeof n) || !read(&max_level, sizeof max_level) || !read(codes, sizeof codes) ||
+      !read(&bytes, sizeof bytes))
+    return false;
+  // Whatever the file holds, Steps() must stay inside it: the raster it was built for, and a
+  // stored state for every look-back code.
+  const uint64_t per_state = n * n;
+  if (n != static_cast<uint64_t>(n_) || bytes != size - at || bytes % per_state != 0) return false;
+  for (int code : codes)
+    if (code < 0 || static_cast<uint64_t>(code >> 1) >= bytes / per_state) return false;
+  std::memcpy(state_code_, codes, sizeof codes);
   max_level_ = max_level;
-  levels_ = std::move(levels);
+  levels_ = reinterpret_cast<const uint8_t*>(data + at);
+  bytes_ = bytes;
+  mapping_ = std::move(mapping);
   return true;
 }
 
@@ -69,7 +91,7 @@ void SensingTable::Save(const std::string& path, const std::string& key) const {
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) return;
-    const uint64_t key_size = key.size(), n = static_cast<uint64_t>(n_), bytes = levels_.size();
+    const uint64_t key_size = key.size(), n = static_cast<uint64_t>(n_), bytes = bytes_;
     const int32_t max_level = max_level_;
     out.write(kMagic, 8);
     out.write(reinterpret_cast<const char*>(&key_size), sizeof key_size);
@@ -78,7 +100,7 @@ void SensingTable::Save(const std::string& path, const std::string& key) const {
     out.write(reinterpret_cast<const char*>(&max_level), sizeof max_level);
     out.write(reinterpret_cast<const char*>(state_code_), sizeof state_code_);
     out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-    out.write(reinterpret_cast<const char*>(levels_.data()), static_cast<std::streamsize>(bytes));
+    out.write(reinterpret_cast<const char*>(levels_), static_cast<std::streamsize>(bytes));
     if (!out) {
       out.close();
       std::remove(tmp.c_str());
@@ -149,7 +171,7 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
   }
   const int states = static_cast<int>(reps.size());
   const size_t per_state = static_cast<size_t>(n_) * n_;
-  levels_.assign(per_state * states, kUnreached);
+  built_.assign(per_state * states, kUnreached);
   const double pad = c * std::sqrt(0.5);  // the cell's circumradius
   auto centre = [&](int i) { return -e + (i + 0.5) * c; };
   auto cell_of = [&](double v) { return static_cast<int>(std::floor((v + e) * inv_cell_)); };
@@ -157,8 +179,8 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
   std::vector<uint32_t> current, next;
   auto mark = [&](int s, int ix, int iy, int level, std::vector<uint32_t>& list) {
     const size_t idx = static_cast<size_t>(s) * per_state + static_cast<size_t>(iy) * n_ + ix;
-    if (levels_[idx] > level) {
-      levels_[idx] = static_cast<uint8_t>(level);
+    if (built_[idx] > level) {
+      built_[idx] = static_cast<uint8_t>(level);
       list.push_back(static_cast<uint32_t>(idx));
     }
   };
@@ -242,6 +264,8 @@ SensingTable::SensingTable(const Config& config, const Footprint& sensor, const 
     if (!next.empty()) max_level_ = level;
     current.swap(next);
   }
+  levels_ = built_.data();
+  bytes_ = built_.size();
   build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!file.empty()) Save(file, key);
 }
@@ -255,7 +279,7 @@ std::shared_ptr<const SensingTable> SensingTable::For(const TreeModel& model, do
   config.cell = cell;
   config.extent = extent;
   std::ostringstream key;
-  key << "v1 " << std::hexfloat << config.step_rad << ' ' << config.pruned
+  key << "v" << kCodeVersion << ' ' << std::hexfloat << config.step_rad << ' ' << config.pruned
       << ' ' << static_cast<int>(config.rule) << ' ' << cell << ' ' << extent;
   // The footprint to 10 digits: the same footprint scaled into the search frame from another
   // scale differs in its last bits, and must find the same table (the build's 1e-9 slack

@@ -10,15 +10,17 @@ target_link_libraries(dubins_benchmark PRIVATE sensepath::dubins sensepath::expe
 set_target_properties(dubins_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 # Discrete-step planners beside the thesis listing, which is built out of tree with its own
-# Makefile into build/listing (its code is never part of the project).
-set(SENSEPATH_LISTING_DIR "${CMAKE_SOURCE_DIR}/../shared/reference/thesis-listing" CACHE PATH
-    "The restored thesis listing (peer of discrete_benchmark)")
+# Makefile into build/listing (its code is never part of the project). Its source directory is
+# given at configure time (-DSENSEPATH_LISTING_DIR=... or the environment variable of that
+# name); without it the benchmark runs ours only and says so.
+set(SENSEPATH_LISTING_DIR "$ENV{SENSEPATH_LISTING_DIR}" CACHE PATH
+    "Source directory of the restored thesis listing (peer of discrete_benchmark); empty: none")
 add_executable(discrete_benchmark discrete_benchmark.cc)
 target_link_libraries(discrete_benchmark PRIVATE sensepath::discrete sensepath::experiments)
 set_target_properties(discrete_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_compile_definitions(discrete_benchmark PRIVATE
   SENSEPATH_LISTING_BATCH="${CMAKE_BINARY_DIR}/listing/batch")
-if(EXISTS "${SENSEPATH_LISTING_DIR}/Makefile")
+if(SENSEPATH_LISTING_DIR AND EXISTS "${SENSEPATH_LISTING_DIR}/Makefile")
   file(GLOB listing_sources "${SENSEPATH_LISTING_DIR}/src/*")
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/listing/batch
     COMMAND make -s -f ${SENSEPATH_LISTING_DIR}/Makefile OUT=${CMAKE_BINARY_DIR}/listing

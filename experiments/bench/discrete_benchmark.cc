@@ -1,6 +1,6 @@
-// Discrete-step planners (thesis ch. 3) side by side with the thesis's own listing (restored in
-// shared/reference/thesis-listing, built out of tree, run as a separate process on the same
-// scenarios written in its targets.txt format). A plain driver, not Google Benchmark: each
+// Discrete-step planners (thesis ch. 3) side by side with the thesis's own listing (restored
+// from Appendix A, built out of tree from the directory SENSEPATH_LISTING_DIR given at configure
+// time, run as a separate process on the same scenarios written in its targets.txt format). A plain driver, not Google Benchmark: each
 // planner runs once per scenario and the table gives mean/median/max of length (R_t), wall
 // time, nodes and peak node memory, and the ratios ours/listing.
 //
@@ -155,8 +155,8 @@ int main(int argc, char** argv) {
   const bool have_listing = std::ifstream(listing).good();
   if (!have_listing)
     std::cerr << "discrete_benchmark: no listing at " << listing
-              << " (build it: make -f /work/shared/reference/thesis-listing/Makefile "
-                 "OUT=build/listing); ours only\n";
+              << " (configure with -DSENSEPATH_LISTING_DIR=<listing source> or give --listing); "
+                 "ours only\n";
 
   sensepath::PlannerRegistry registry;
   sensepath::discrete::RegisterDiscretePlanners(registry);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <random>
 
@@ -184,6 +186,41 @@ TEST(DiscreteSearch, TabulatedHeuristicNeverExceedsExhaustiveOneTargetSteps) {
               << " points (20 ft cells)\n";
     EXPECT_GT(exact, total * 6 / 10) << "the table should be exact on most points";
   }
+}
+
+TEST(DiscreteSearch, ATableMappedFromItsCacheFileIsTheTableBuilt) {
+  // In the test's working directory, inside the build tree.
+  const std::string file = "sensing_table_test.bin";
+  std::remove(file.c_str());
+  SensingTable::Config config;
+  config.step_rad = 0.4;
+  config.cell = 0.02;
+  const Footprint sensor = Footprint::Rectangle(820.0 / 1700, 2000.0 / 1700);
+  const SensingTable built(config, sensor, file, "key A");
+  const SensingTable mapped(config, sensor, file, "key A");
+  const SensingTable other_key(config, sensor, file, "key B");  // rebuilt, saved over it
+  EXPECT_FALSE(built.loaded_from_disk());
+  EXPECT_TRUE(mapped.loaded_from_disk());
+  EXPECT_FALSE(other_key.loaded_from_disk());
+  // A truncated file is not read: the table is built again.
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  const SensingTable after_truncation(config, sensor, file, "key B");
+  EXPECT_FALSE(after_truncation.loaded_from_disk());
+  EXPECT_EQ(mapped.bytes(), built.bytes());
+  EXPECT_EQ(mapped.max_level(), built.max_level());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int k = 0; k < 20000; ++k) {
+    const double x = u(rng), y = u(rng);
+    for (Move last : {Move::kNone, Move::kLeft, Move::kRight, Move::kStraight})
+      for (Move before : {Move::kNone, Move::kLeft, Move::kRight, Move::kStraight}) {
+        const int state = built.StateIndex(last, before);
+        ASSERT_EQ(mapped.StateIndex(last, before), state);
+        ASSERT_EQ(mapped.Steps(state, x, y), built.Steps(state, x, y)) << x << " " << y;
+        ASSERT_EQ(after_truncation.Steps(state, x, y), built.Steps(state, x, y));
+      }
+  }
+  std::remove(file.c_str());
 }
 
 TEST(DiscreteSearch, ConvergedLrtaWithAdmissibleHeuristicEqualsOptimal) {

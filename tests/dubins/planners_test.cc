@@ -208,9 +208,11 @@ TEST(DubinsLandscape, OneAndTwoDimensionalGrids) {
   // The reduced objective (Fig. 2.6) is one-dimensional.
   const Objective g = HeadingObjective(problem, {0, 1, 2}, true);
   const Landscape red = EvaluateLandscape(g, {0.0}, 0, 360, -1, 0, 0.0, kTwoPi);
-  double grid_min = 1e300;
-  for (double v : red.values) grid_min = std::min(grid_min, v);
-  EXPECT_GT(grid_min, 0.0);
+  // Every value is the length of a string that ends on each target in the order 0, 1, 2, so
+  // none is shorter than the polyline from the start through the targets.
+  const double polyline = (s.targets[0] - s.start.position()).norm() +
+                          (s.targets[1] - s.targets[0]).norm() + (s.targets[2] - s.targets[1]).norm();
+  for (double v : red.values) ASSERT_GE(v, polyline - 1e-9);
   EXPECT_THROW(EvaluateLandscape(f, {0.0, 0.0}, 0, 10, 0, 10, 0.0, 1.0), InputError);
 }
 

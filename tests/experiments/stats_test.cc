@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sensepath/core/error.h"
+
 #include <cmath>
 #include <functional>
 
@@ -130,7 +132,15 @@ TEST(Stats, ZeroSlopeQuadraticIsTheLeastSquaresSolution) {
 }
 
 TEST(Stats, FitNeedsTwoSteps) {
-  EXPECT_THROW(FitZeroSlopeQuadratic({0.2, 0.2}, {1.0, 1.1}), std::exception);
+  // The library's own error, naming what is missing (not any exception, e.g. a division by
+  // zero turned into one).
+  try {
+    FitZeroSlopeQuadratic({0.2, 0.2}, {1.0, 1.1});
+    ADD_FAILURE() << "a fit over one step size must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two or more step sizes"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(FitZeroSlopeQuadratic({0.2, 0.3}, {1.0}), InputError);
 }
 
 }  // namespace

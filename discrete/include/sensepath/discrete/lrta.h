@@ -41,7 +41,7 @@ struct LrtaOptions {
   int max_depth = 500;               ///< depth bound when the seed path fails
   bool clean_tree = false;           ///< §3.5.5
   bool special_case = true;          ///< seed path: §3.1.4 rule
-  double table_cell = 0.005;         ///< heuristic=table: raster cell, turn radii
+  double table_cell = 0.01;          ///< heuristic=table: raster cell, turn radii
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -33,7 +33,7 @@ namespace sensepath::discrete {
 struct OptimalOptions {
   std::string sensing = "nodes";  ///< nodes | along
   std::string tree = "auto";      ///< auto | pruned | full
-  double table_cell = 0.005;      ///< SensingTable raster cell, turn radii
+  double table_cell = 0.01;       ///< SensingTable raster cell, turn radii (17 ft at 1700 ft)
   double table_extent = 4.0;      ///< SensingTable half-width, turn radii
   bool order_bound = true;        ///< add the Held-Karp order term to the heuristic
   bool special_case = true;       ///< seed path: §3.1.4 rule

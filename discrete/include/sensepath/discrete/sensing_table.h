@@ -44,22 +44,27 @@ class SensingTable {
     double step_rad = 0.235;
     bool pruned = true;
     SensingRule rule = SensingRule::kNodes;
-    double cell = 0.005;  ///< raster cell side (8.5 ft at R_t = 1700 ft)
+    double cell = 0.01;   ///< raster cell side (17 ft at R_t = 1700 ft)
     double extent = kDefaultExtent;  ///< raster covers [-extent, extent]^2 of the body frame
   };
   /// The largest raster side in cells (4 look-back states of 4096^2 one-byte cells: 64 MB).
   static constexpr int kMaxCellsPerSide = 4096;
 
-  /// Builds the table (about 1 s for the default raster), or reads it from `file` when that
-  /// holds a table saved under the same `key`; a built table is saved there (if `file` is set).
+  /// Builds the table (about 1 s for the default raster), or maps it read-only from `file`
+  /// when that holds a table saved under the same `key` (pages are read on demand and shared by
+  /// every process that maps the file); a built table is saved there (if `file` is set).
   SensingTable(const Config& config, const Footprint& sensor, const std::string& file = "",
                const std::string& key = "");
 
   /// The cached table for `model`'s configuration (built on first use; thread-safe). Tables
   /// are also kept on disk between processes in $SENSEPATH_CACHE_DIR (else
-  /// $XDG_CACHE_HOME/sensepath, else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off: memory only).
+  /// $XDG_CACHE_HOME/sensepath, else ~/.cache/sensepath; SENSEPATH_CACHE_DIR=off: memory only),
+  /// under a key that holds the configuration and kCodeVersion.
   static std::shared_ptr<const SensingTable> For(const TreeModel& model, double cell,
                                                  double extent = kDefaultExtent);
+  /// The version of the table's construction and file layout, part of every cache key and
+  /// file: bump it whenever either changes, so that no process reads a table older code built.
+  static constexpr int kCodeVersion = 2;
 
   /// Code of the look-back state (last, before) for Steps(); kNone counts as straight. With a
   /// footprint symmetric about the body x axis the table stores only the states whose last turn
@@ -108,14 +113,17 @@ class SensingTable {
   const Config& config() const { return config_; }
   double build_seconds() const { return build_s_; }
   bool loaded_from_disk() const { return loaded_; }
-  size_t bytes() const { return levels_.size(); }
+  size_t bytes() const { return bytes_; }
   int max_level() const { return max_level_; }
 
  private:
   Config config_;
   int n_ = 0;
   double inv_cell_ = 0, ds_ = 0, reach_ = 0;
-  std::vector<uint8_t> levels_;  ///< 255 = not reached within the raster
+  const uint8_t* levels_ = nullptr;  ///< 255 = not reached within the raster
+  size_t bytes_ = 0;
+  std::vector<uint8_t> built_;           ///< the levels, when built by this process
+  std::shared_ptr<const void> mapping_;  ///< the cache file mapped read-only, when loaded
   int state_code_[9] = {};       ///< (last * 3 + before) -> stored state * 2 + mirrored
   int max_level_ = 0;
   double build_s_ = 0;

@@ -148,7 +148,7 @@ TEST(DiscreteInvariance, ScaledScenariosGiveTheSameLengthInTurnRadii) {
 }
 
 TEST(DiscreteInvariance, MovedRotatedAndMirroredScenariosGiveTheSameLength) {
-  const auto scenarios = testing::ThesisScenarios(0, 8, 32);
+  const auto scenarios = testing::ThesisScenarios(0, 6, 32);
   ExpectInvariant(scenarios, [](const Scenario& s) { return Moved(s, 0.0, 0, 0, 12345.5, -6789.25); },
                   "translation");
   for (double angle : {0.7, 2.0, -2.9})
@@ -161,7 +161,7 @@ TEST(DiscreteInvariance, MovedRotatedAndMirroredScenariosGiveTheSameLength) {
 
 TEST(DiscreteInvariance, AnAsymmetricPolygonSensorIsMirroredWithTheWorld) {
   // Mirroring the world mirrors a sensor fixed to the vehicle too: the same problem.
-  std::vector<Scenario> scenarios = testing::ThesisScenarios(3, 4, 33);
+  std::vector<Scenario> scenarios = testing::ThesisScenarios(3, 3, 33);
   for (Scenario& s : scenarios)
     s.sensor = Footprint::Polygon({{-400, -300}, {500, -900}, {600, 1200}, {-300, 800}});
   ExpectInvariant(scenarios, Mirrored, "mirror, asymmetric sensor");

@@ -41,7 +41,8 @@ target_compile_definitions(dubins_test PRIVATE SENSEPATH_TEST_DATA_DIR="${CMAKE_
 # AVX2 run), on any CPU.
 add_test(NAME DubinsKernels.PortableBuild
   COMMAND dubins_test --gtest_filter=DubinsPath.*:DubinsBoundary.*)
-set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT SENSEPATH_DUBINS_PORTABLE=1)
+set_tests_properties(DubinsKernels.PortableBuild PROPERTIES ENVIRONMENT
+                     "${SENSEPATH_TEST_ENVIRONMENT};SENSEPATH_DUBINS_PORTABLE=1")
 
 # End-to-end tests of the command line: they run build/bin/sensepath.
 sensepath_add_test(cli_test
@@ -68,20 +69,26 @@ add_dependencies(experiments_cli_test sensepath)
 add_test(NAME PaperInputs.PresentAndCurrentAfterQuickFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/paper_inputs_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath)
-set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300)
+set_tests_properties(PaperInputs.PresentAndCurrentAfterQuickFigures PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT}")
 
 # Every sensepath command of the README runs as written on experiments/examples/.
 add_test(NAME Readme.EveryCommandRunsAsWritten
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme/readme_commands_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath ${CMAKE_BINARY_DIR}/readme-test)
-set_tests_properties(Readme.EveryCommandRunsAsWritten PROPERTIES TIMEOUT 600)
+set_tests_properties(Readme.EveryCommandRunsAsWritten PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT}")
 
 # The README's Slurm recipe under a single-node Slurm the test starts itself (skipped, one
 # line, where Slurm cannot start; scripts/install-deps --slurm installs it).
 add_test(NAME Slurm.RecipeArrayPreemptResubmitMerge
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/recipe_test.sh ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/bin/sensepath ${CMAKE_BINARY_DIR}/slurm-test)
-set_tests_properties(Slurm.RecipeArrayPreemptResubmitMerge PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
+set_tests_properties(Slurm.RecipeArrayPreemptResubmitMerge PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT}")
+
+# Every test above with the environment of SENSEPATH_TEST_ENVIRONMENT (caches in the build tree).
+sensepath_set_test_environment()
 
 # The fuzz harnesses' corpora replayed (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What a call of sensepath.plan() from Python costs beyond the C++ planner call.
 
 Targets: at most 5 % for `optimal` at 400 ft on 1,000 seeded 3-target scenarios, and at most
@@ -10,7 +10,7 @@ planner from the registry, releasing and taking back the GIL, the Plan object, t
 counts as overhead, so the overhead is an upper bound. Each measurement is repeated and the
 median is given, as the machine may be shared.
 
-    PYTHONPATH=build/python python3 experiments/bench/python_overhead.py [--repeats 5]
+    PYTHONPATH=build/python /usr/bin/python3 experiments/bench/python_overhead.py [--repeats 5]
 """
 
 import argparse

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """An optimizer comparison over a seeded scenario set: the constrained-end Dubins optimizers of
 thesis ch. 2 (bracketing, parabolic interpolation, NLopt, Ipopt, the global search) on the same
 seeded 3-target scenarios, run by the experiment runner into a results database, read back as a
@@ -6,7 +6,7 @@ pandas DataFrame, summarized and drawn as a box plot of path length.
 
 From the top of the repository, after the build:
 
-    PYTHONPATH=build/python python3 python/examples/optimizer_comparison.py --out optimizers.png
+    PYTHONPATH=build/python /usr/bin/python3 python/examples/optimizer_comparison.py --out optimizers.png
 """
 
 import argparse

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A path-length surface study (thesis §2.3, Fig. 2.9): over a seeded set of two-target
 scenarios, the length surface of the linkage parameterization over the angles phi of its two
 segments, how rugged each surface is, and how that goes with the distance between the targets.
@@ -7,7 +7,7 @@ roughness of every pair against its separation.
 
 From the top of the repository, after the build:
 
-    PYTHONPATH=build/python python3 python/examples/surface_study.py --out surface.png
+    PYTHONPATH=build/python /usr/bin/python3 python/examples/surface_study.py --out surface.png
 """
 
 import argparse

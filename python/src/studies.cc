@@ -54,44 +54,29 @@ std::vector<int> Ints(const py::object& value, const char* name) {
   return out;
 }
 
+/// The runs as columns, one list per column of `runs` (ForEachColumn, the table's one list).
 py::dict Columns(const std::vector<experiments::RunRow>& rows) {
+  std::vector<py::list> columns;
+  std::vector<const char*> names;
+  for (const experiments::RunRow& row : rows) {
+    size_t k = 0;
+    experiments::ForEachColumn(row, [&](const char* name, const auto& field) {
+      if (k == columns.size()) {
+        columns.emplace_back();
+        names.push_back(name);
+      }
+      columns[k++].append(py::cast(field));
+    });
+  }
+  if (rows.empty()) {  // the columns of an empty table
+    experiments::RunRow none;
+    experiments::ForEachColumn(none, [&](const char* name, const auto&) {
+      names.push_back(name);
+      columns.emplace_back();
+    });
+  }
   py::dict out;
-  const auto column = [&](const char* name, auto field) {
-    py::list values;
-    for (const auto& r : rows) values.append(py::cast(r.*field));
-    out[name] = values;
-  };
-  using R = experiments::RunRow;
-  column("run_key", &R::run_key);
-  column("experiment", &R::experiment);
-  column("scenario_id", &R::scenario_id);
-  column("scenario_hash", &R::scenario_hash);
-  column("scenario_json", &R::scenario_json);
-  column("planner", &R::planner);
-  column("label", &R::label);
-  column("options", &R::options);
-  column("all_options", &R::all_options);
-  column("step_rad", &R::step_rad);
-  column("targets", &R::targets);
-  column("seed", &R::seed);
-  column("time_limit_s", &R::time_limit_s);
-  column("node_limit", &R::node_limit);
-  column("status", &R::status);
-  column("message", &R::message);
-  column("senses_all", &R::senses_all);
-  column("length", &R::length);
-  column("length_rt", &R::length_rt);
-  column("wall_s", &R::wall_s);
-  column("time_to_best_s", &R::time_to_best_s);
-  column("nodes_expanded", &R::nodes_expanded);
-  column("peak_nodes", &R::peak_nodes);
-  column("evaluations", &R::evaluations);
-  column("iterations", &R::iterations);
-  column("path_json", &R::path_json);
-  column("code_version", &R::code_version);
-  column("hostname", &R::hostname);
-  column("cpu", &R::cpu);
-  column("finished_at", &R::finished_at);
+  for (size_t k = 0; k < names.size(); ++k) out[names[k]] = columns[k];
   return out;
 }
 
@@ -204,7 +189,7 @@ base: the values of the other variables (default 0). Other keywords are the link
           experiments::RunnerSummary summary;
           {
             py::gil_scoped_release release;
-            experiments::ResultsDb results(db.string());
+            experiments::ResultsDb results(db.string(), experiments::ResultsDb::Mode::kReadWrite, "db");
             summary = experiments::RunExperiment(c, Registry(), results, o, log);
           }
           if (!log.str().empty()) py::module_::import("sys").attr("stderr").attr("write")(log.str());
@@ -216,12 +201,10 @@ relative scenario files are then read from the current folder, and the name defa
 database's stem). Runs already in the database are skipped; `jobs` run in parallel.)doc");
 
   m.def("_runs", [](const std::filesystem::path& db, bool latest) {
-          if (!std::filesystem::is_regular_file(db))
-            throw InputError("db: cannot read results database '" + db.string() + "'");
           std::vector<experiments::RunRow> rows;
           {
             py::gil_scoped_release release;
-            rows = experiments::ResultsDb(db.string()).Rows();
+            rows = experiments::ResultsDb(db.string(), experiments::ResultsDb::Mode::kReadOnly, "db").Rows();
             if (latest) rows = experiments::LatestRuns(rows);
           }
           return Columns(rows);

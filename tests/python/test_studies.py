@@ -1,6 +1,7 @@
 """Studies: landscapes as numpy views, experiment sweeps and their results as DataFrames."""
 
 import json
+import sqlite3
 
 import numpy as np
 import pandas
@@ -72,7 +73,9 @@ def test_run_experiment_and_load_runs(tmp_path):
     db = tmp_path / "study.sqlite"
     summary = sensepath.run_experiment(CONFIG, db, jobs=2)
     assert (summary.listed, summary.ran, summary.skipped, summary.not_ok) == (8, 8, 0, 0)
-    again = sensepath.run_experiment(CONFIG, str(db))
+    # The same runs (the memory limit a run gets, its share of the default for 2 jobs, is part
+    # of its key) are all skipped.
+    again = sensepath.run_experiment(CONFIG, str(db), jobs=2)
     assert (again.ran, again.skipped) == (0, 8)
     runs = sensepath.load_runs(db)
     assert isinstance(runs, pandas.DataFrame) and len(runs) == 8
@@ -86,6 +89,11 @@ def test_run_experiment_and_load_runs(tmp_path):
         assert p.length == row.length and p.status == row.status
         assert without_stats(json.loads(row.path_json)) == without_stats(p.to_dict())
     assert len(sensepath.load_runs(db, latest=True)) == 8
+    # One column per column of the table, with its values.
+    with sqlite3.connect(db) as con:
+        assert list(runs.columns) == [r[1] for r in con.execute("PRAGMA table_info(runs)")]
+        lengths = dict(con.execute("SELECT run_key, length FROM runs"))
+    assert dict(zip(runs["run_key"], runs["length"])) == lengths
 
 
 def test_run_experiment_reads_config_files_and_gives_the_cli_errors(cli, tmp_path):
@@ -100,7 +108,7 @@ def test_run_experiment_reads_config_files_and_gives_the_cli_errors(cli, tmp_pat
     with pytest.raises(ValueError) as raised:
         sensepath.run_experiment(bad, tmp_path / "bad.sqlite")
     assert str(raised.value) == expected
-    with pytest.raises(ValueError, match="cannot read results database"):
+    with pytest.raises(ValueError, match=r"^db: '.*missing.sqlite': no such results database$"):
         sensepath.load_runs(tmp_path / "missing.sqlite")
     assert not (tmp_path / "missing.sqlite").exists()
     with pytest.raises(ValueError, match="jobs must be positive"):

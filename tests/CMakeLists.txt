@@ -87,9 +87,6 @@ add_test(NAME Slurm.RecipeArrayPreemptResubmitMerge
 set_tests_properties(Slurm.RecipeArrayPreemptResubmitMerge PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77
                      ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT}")
 
-# Every test above with the environment of SENSEPATH_TEST_ENVIRONMENT (caches in the build tree).
-sensepath_set_test_environment()
-
 # The fuzz harnesses' corpora replayed (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
@@ -109,3 +106,7 @@ if(TARGET sensepath_python)
       "PYTHONPATH=${SENSEPATH_PYTHON_DIR};SENSEPATH_BIN=${CMAKE_BINARY_DIR}/bin/sensepath;SENSEPATH_SOURCE=${CMAKE_SOURCE_DIR};SENSEPATH_CACHE_DIR=${CMAKE_BINARY_DIR}/python/cache;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/matplotlib")
   endforeach()
 endif()
+
+# Every GoogleTest test of this file with the environment of SENSEPATH_TEST_ENVIRONMENT (caches
+# in the build tree); after the last sensepath_add_test.
+sensepath_set_test_environment()

@@ -19,6 +19,7 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("exact_max_operations", &exact_max_operations,
           "the exact programme runs while it needs at most this many operations", 0.0, 1e12);
   set.Add("probes", &probes, "turns probed from the start and from every visit", 0, 3600);
+  set.Add("probe_ahead", &probe_ahead, "targets after each visit that its probes look for", 0, 1000);
   set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
   set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
           int64_t{1} << 40);
@@ -85,7 +86,7 @@ struct Refined {
 // Pattern search on all visits at once, order fixed: a 3 x 3 grid of (heading, boundary
 // parameter) around every visit, the best combination a layered shortest path over the grids.
 Refined Refine(const Problem& problem, std::vector<Sample> visits, double length, double step_psi,
-               double step_u, double min_step, Budget& budget) {
+               double step_u, double min_step, double keep, Budget& budget) {
   Refined out{std::move(visits), length};
   std::vector<int> order;
   for (const Sample& v : out.visits) order.push_back(v.target);
@@ -108,11 +109,15 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     }
     const SampleGraph local(problem, grid);
     const Route r = BestSamples(local, order);
-    if (r.length < out.length * (1.0 - 1e-15)) {
+    const double gain = out.length - r.length;
+    if (gain > 0.0) {
       for (size_t k = 0; k < order.size(); ++k) out.visits[k] = local.sample(r.samples[k]);
       out.length = r.length;
       budget.MarkBest();
-    } else {
+    }
+    // A step that gains less than `keep` of the length is not worth repeating at this size
+    // (else the search crawls along a slope in steps that shrink the length by rounding only).
+    if (gain <= keep * out.length) {
       step_psi /= 2.0;
       step_u /= 2.0;
     }
@@ -164,8 +169,12 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   // Later rounds add the refined visits and their probes, up to twice max_samples in all.
   const int64_t most = std::max<int64_t>(2 * options_.max_samples, static_cast<int64_t>(samples.size()));
   SampleGraph graph(problem, std::move(samples));
-  const bool exact = ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
-                     ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_bytes;
+  // The exact programme while it fits; each round asks again, as the samples grow.
+  auto fits = [&] {
+    return ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
+           ExactBytes(graph) + SampleGraph::TableBytes(most) <= memory_bytes;
+  };
+  const bool exact = fits();
 
   std::mt19937_64 rng(options.seed);
   Route best = BestSamples(graph, GreedyOrder(scenario));
@@ -181,7 +190,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
-    Route found = exact ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
+    Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
                                                           options_.lns_stall, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;
     if (!found.samples.empty() && found.length < length) {
@@ -194,7 +203,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     if (time_up) break;
     // The grid spacing of the base samples is where resampling starts.
     Refined refined = Refine(problem, visits, length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
-                             options_.min_step_rad, budget);
+                             options_.min_step_rad, options_.tolerance, budget);
     refinement_steps += refined.steps;
     time_up = refined.time_up;
     visits = refined.visits;
@@ -206,7 +215,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     std::vector<Sample> added = visits, probed;
     for (int k = 0; k < n; ++k) {
       std::vector<int> next;
-      for (int j = k + 1; j < std::min(n, k + 4); ++j) next.push_back(visits[j].target);
+      for (int j = k + 1; j < std::min(n, k + 1 + options_.probe_ahead); ++j) next.push_back(visits[j].target);
       AddProbes(problem, visits[k].pose, options_.probes, next, &probed);
     }
     const int64_t grown = graph.size() + static_cast<int64_t>(added.size() + probed.size());

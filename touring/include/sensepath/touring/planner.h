@@ -12,7 +12,7 @@
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
 // time limit with the best route so far (status time_limit).
 //
-// details: "method" (exact | lns), "headings" and "positions" sampled per set, "samples" (in
+// details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
 // the graph at the end), "rounds", "refinement_steps", "lns_iterations", "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 
@@ -34,6 +34,7 @@ struct TouringOptions {
   double exact_max_operations = 3e8;
   /// Turns probed from the start and from every visit (Problem::Probe; 0 = none).
   int probes = 36;
+  int probe_ahead = 3;  ///< targets after each visit (in the route's order) its probes look for
   int lns_remove = 4;          ///< most visits removed and reinserted per search iteration
   int64_t lns_stall = 500;     ///< iterations without improvement that end a search
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this

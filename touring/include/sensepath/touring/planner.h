@@ -35,7 +35,7 @@ struct TouringOptions {
   /// Turns probed from the start and from every visit (Problem::Probe; 0 = none).
   int probes = 36;
   int probe_ahead = 3;  ///< targets after each visit (in the route's order) its probes look for
-  int lns_remove = 4;          ///< most visits removed and reinserted per search iteration
+  int lns_remove = 8;          ///< most visits removed and reinserted per search iteration
   int64_t lns_stall = 500;     ///< iterations without improvement that end a search
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan

@@ -23,6 +23,8 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
   set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
           int64_t{1} << 40);
+  set.Add("lns_deviation", &lns_deviation,
+          "the search goes on from routes at most this much (relative) longer than its best", 0.0, 1.0);
   set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
@@ -191,7 +193,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     ++rounds;
     const double before = length;
     Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
-                                                          options_.lns_stall, rng, budget, &lns);
+                                                          options_.lns_stall, options_.lns_deviation, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;
     if (!found.samples.empty() && found.length < length) {
       best = found;

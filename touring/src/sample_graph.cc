@@ -212,18 +212,19 @@ Route SolveExact(const SampleGraph& g, Budget& budget) {
   return best;
 }
 
-Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, std::mt19937_64& rng,
-          Budget& budget, LnsReport* report) {
+Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, double deviation,
+          std::mt19937_64& rng, Budget& budget, LnsReport* report) {
   const int n = g.problem().size();
   const bool free = g.problem().ends() == Ends::kFreeStart;
   Route best = std::move(seed);
   if (n < 2) return best;
+  Route current = best;
   for (int64_t quiet = 0; quiet < stall; ++report->iterations) {
     if (budget.TimeUp()) {
       report->time_up = true;
       break;
     }
-    std::vector<int> seq = best.samples;
+    std::vector<int> seq = current.samples;
     const int k = std::uniform_int_distribution<int>(1, std::min(max_remove, n - 1))(rng);
     std::vector<int> removed;
     if (std::bernoulli_distribution(0.5)(rng)) {  // a run of consecutive visits
@@ -267,13 +268,16 @@ Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, std::
     } else {
       candidate = BestSamples(g, Order(g, Route{seq, 0.0}));
     }
+    // Record-to-record travel (Dueck 1993): a route up to `deviation` longer than the best is
+    // still taken as the next one to perturb, so the search can leave a local optimum.
     if (candidate.length < best.length * (1.0 - 1e-12)) {
-      best = std::move(candidate);
+      best = candidate;
       budget.MarkBest();
       quiet = 0;
     } else {
       ++quiet;
     }
+    if (candidate.length <= best.length * (1.0 + deviation)) current = std::move(candidate);
   }
   return best;
 }

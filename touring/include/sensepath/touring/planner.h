@@ -37,6 +37,8 @@ struct TouringOptions {
   int probe_ahead = 3;  ///< targets after each visit (in the route's order) its probes look for
   int lns_remove = 8;          ///< most visits removed and reinserted per search iteration
   int64_t lns_stall = 500;     ///< iterations without improvement that end a search
+  /// The search goes on from routes at most this much (relative) longer than its best.
+  double lns_deviation = 0.003;
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

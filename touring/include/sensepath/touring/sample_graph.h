@@ -5,7 +5,8 @@
 // Oberlin and Darbha's sampling-based approach to the Dubins TSP with neighbourhoods, 2012).
 // Three searches over it: the exact dynamic programme over (visited set, last sample) of Held
 // and Karp, a large-neighbourhood search (remove and reinsert visits, then re-pick every sample
-// for the new order, in the spirit of Smith and Imeson's GLNS, 2017) beyond it, and the
+// for the new order, in the spirit of Smith and Imeson's GLNS, 2017; record-to-record
+// acceptance) beyond it, and the
 // shortest choice of samples for a fixed order (a layered shortest path).
 
 #include <cstdint>
@@ -83,10 +84,11 @@ struct LnsReport {
   bool time_up = false;
 };
 /// Large-neighbourhood search from `seed`: remove 1..max_remove visits (random ones or a run of
-/// consecutive ones), reinsert each where it adds least, re-pick the samples (BestSamples), keep
-/// the result when it is shorter. Ends after `stall` iterations in a row without improvement.
-Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, std::mt19937_64& rng,
-          Budget& budget, LnsReport* report);
+/// consecutive ones), reinsert each where it adds least, re-pick the samples (BestSamples), and
+/// go on from the result when it is at most `deviation` (relative) longer than the best so far.
+/// Ends after `stall` iterations in a row without a new best.
+Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, double deviation,
+          std::mt19937_64& rng, Budget& budget, LnsReport* report);
 
 /// Targets of a route, in order.
 std::vector<int> Order(const SampleGraph& g, const Route& route);

@@ -35,6 +35,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Sets up to which the relaxed tour is solved by dynamic programming in arrays (2^m x cells).
+constexpr int kDpMaxSets = 12;
+constexpr int64_t kDpMaxStates = int64_t{1} << 24;
 
 // One target's sensing set: a disk of positions (any heading) or a footprint seen from the
 // target.
@@ -115,7 +118,10 @@ class Relaxation {
   // Computes the edges of every piece that has none yet.
   void ComputeEdges() {
     const int n = total_pieces();
-    for (int i = 0; i < n; ++i) weights_[i].resize(n, kInf);
+    for (int i = 0; i < n; ++i) {
+      weights_[i].resize(n, kInf);
+      tight_[i].resize(n, 0);
+    }
     for (int i = computed_; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         if (j < computed_ || j >= i) {
@@ -160,6 +166,20 @@ class Relaxation {
     return true;
   }
 
+  // Edges are first bounded by the interval bound alone; those on a relaxed optimum are then
+  // tightened by branch and bound, which only raises them. Returns whether any was loose.
+  bool TightenAlong(const std::vector<int>& tour) {
+    if (tour.empty()) return false;
+    bool changed = false;
+    if (start_ >= 0) changed = Tighten(start_, tour.front()) || changed;
+    for (size_t k = 1; k < tour.size(); ++k) changed = Tighten(tour[k - 1], tour[k]) || changed;
+    if (scenario_.closed()) {
+      const int to = scenario_.free_start ? tour.front() : start_;
+      if (to != tour.back()) changed = Tighten(tour.back(), to) || changed;
+    }
+    return changed;
+  }
+
   struct Solution {
     double lower = 0.0;
     bool complete = false;   // the search finished (lower is the relaxed optimum)
@@ -174,10 +194,20 @@ class Relaxation {
   Solution Solve(const Clock::time_point& deadline) const;
 
  private:
+  // The same optimum by dynamic programming over (visited sets, last cell) in arrays, for few
+  // sets (Held and Karp); a free start runs it once per cell of the set it starts from.
+  Solution SolveByDp(const std::vector<std::vector<int>>& members,
+                     const std::vector<double>& in_min, double in_start, int first_set,
+                     const Clock::time_point& deadline) const;
+
+ public:
+
+ private:
   int AddPiece(Piece p) {
     if (p.set >= 0) p.cell = CellGeometry(p);
     pieces_.push_back(p);
     weights_.emplace_back();
+    tight_.emplace_back();
     return static_cast<int>(pieces_.size()) - 1;
   }
 
@@ -187,7 +217,7 @@ class Relaxation {
     double w = kInf;
     // Edges join cells of different sets, and a cell to the start only when the tour closes.
     if (a.alive && b.alive && a.set != b.set && (b.set >= 0 || scenario_.closed())) {
-      w = EdgeLowerBound(a.cell, b.cell, rho_, options_.edge);
+      w = IntervalLowerBound(a.cell, b.cell, rho_);
       // A cell's edges are never below its parent's: its configurations are its parent's.
       for (const int x : {from, a.parent})
         for (const int y : {to, b.parent})
@@ -196,6 +226,16 @@ class Relaxation {
             w = std::max(w, weights_[x][y]);
     }
     weights_[from][to] = w;
+    tight_[from][to] = false;
+  }
+
+  // Raises the edge to its branch-and-bound bound (EdgeLowerBound); false when it already was.
+  bool Tighten(int from, int to) {
+    if (tight_[from][to] || !(weights_[from][to] < kInf)) return false;
+    tight_[from][to] = true;
+    const double w = EdgeLowerBound(pieces_[from].cell, pieces_[to].cell, rho_, options_.edge);
+    weights_[from][to] = std::max(weights_[from][to], w);
+    return true;
   }
 
   void InitialPieces(int k, double ref) {
@@ -276,9 +316,115 @@ class Relaxation {
   std::vector<SensingSet> sets_;
   std::vector<Piece> pieces_;
   std::vector<std::vector<double>> weights_;
+  std::vector<std::vector<char>> tight_;
   int computed_ = 0;
   int start_ = -1;
 };
+
+Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& members,
+                                           const std::vector<double>& in_min, double in_start,
+                                           int first_set, const Clock::time_point& deadline) const {
+  Solution sol;
+  const int m = sets();
+  const bool closed = scenario_.closed();
+  // Live cells renumbered 0..n-1, grouped by set.
+  std::vector<int> cells, set_of, begin(m + 1, 0);
+  for (int k = 0; k < m; ++k) {
+    begin[k] = static_cast<int>(cells.size());
+    for (int p : members[k]) {
+      cells.push_back(p);
+      set_of.push_back(k);
+    }
+  }
+  begin[m] = static_cast<int>(cells.size());
+  const int n = static_cast<int>(cells.size());
+  const uint32_t full = (1u << m) - 1;
+  // Completion bound of a mask: every unvisited set is entered once, and a closed tour's last
+  // edge enters the start (or the first set); used to skip states that cannot beat the best.
+  std::vector<double> rest(size_t{1} << m, 0.0);
+  for (uint32_t mask = 0; mask <= full; ++mask) {
+    double h = closed ? (first_set >= 0 ? in_min[first_set] : in_start) : 0.0;
+    for (int k = 0; k < m; ++k)
+      if (!(mask >> k & 1)) h += in_min[k];
+    rest[mask] = h;
+  }
+  std::vector<double> cost(static_cast<size_t>(n) << m);
+  std::vector<int> from(static_cast<size_t>(n) << m);
+  auto at = [n](uint32_t mask, int c) { return (static_cast<size_t>(mask) * n) + c; };
+  double best = kInf;
+  std::vector<int> best_tour;
+  const std::vector<int> firsts =
+      first_set >= 0 ? std::vector<int>(members[first_set].begin(), members[first_set].end())
+                     : std::vector<int>{start_};
+  for (const int first : firsts) {
+    if (Clock::now() > deadline) {
+      sol.stopped_by_time = true;
+      break;
+    }
+    std::fill(cost.begin(), cost.end(), kInf);
+    uint32_t first_mask = 0;
+    if (first_set >= 0) {
+      first_mask = 1u << first_set;
+      const int c = static_cast<int>(std::find(cells.begin(), cells.end(), first) - cells.begin());
+      cost[at(first_mask, c)] = 0.0;
+      from[at(first_mask, c)] = -1;
+    } else {
+      for (int c = 0; c < n; ++c) {
+        cost[at(1u << set_of[c], c)] = weights_[start_][cells[c]];
+        from[at(1u << set_of[c], c)] = -1;
+      }
+      first_mask = 0;
+    }
+    for (uint32_t mask = 1; mask <= full; ++mask) {
+      if ((mask & first_mask) != first_mask) continue;
+      for (int c = 0; c < n; ++c) {
+        if (!(mask >> set_of[c] & 1)) continue;
+        const double g = cost[at(mask, c)];
+        if (!(g + rest[mask] < best)) continue;
+        const int pc = cells[c];
+        if (mask == full) {
+          const double total = g + (closed ? weights_[pc][first_set >= 0 ? first : start_] : 0.0);
+          if (total < best) {
+            best = total;
+            best_tour.clear();
+            uint32_t mm = mask;
+            for (int k = c; k >= 0;) {
+              best_tour.push_back(cells[k]);
+              const int prev = from[at(mm, k)];
+              mm &= ~(1u << set_of[k]);
+              k = prev;
+            }
+            std::reverse(best_tour.begin(), best_tour.end());
+          }
+          continue;
+        }
+        const double* row = weights_[pc].data();
+        for (int k = 0; k < m; ++k) {
+          if (mask >> k & 1) continue;
+          const uint32_t next = mask | (1u << k);
+          for (int d = begin[k]; d < begin[k + 1]; ++d) {
+            const double v = g + row[cells[d]];
+            double& slot = cost[at(next, d)];
+            if (v < slot) {
+              slot = v;
+              from[at(next, d)] = c;
+            }
+          }
+        }
+      }
+    }
+  }
+  if (sol.stopped_by_time) {
+    // Some first cells were not searched: the least completion bound over them is what is
+    // known (their tours are at least their in_min sum).
+    sol.lower = std::min(best, rest[first_set >= 0 ? (1u << first_set) : 0u]);
+  } else {
+    sol.lower = best;
+    sol.complete = true;
+  }
+  sol.pieces = best_tour;
+  return sol;
+}
 
 Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const {
   Solution sol;
@@ -311,6 +457,8 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const 
     for (int k = 1; k < m; ++k)
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
+  if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates)
+    return SolveByDp(members, in_min, in_start, first_set, deadline);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
 
   struct Node {
@@ -481,6 +629,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.message = "bound: max_rounds reached";
       break;
     }
+    if (relax.TightenAlong(sol.pieces)) continue;  // solve again before splitting
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;
     if (!split) {

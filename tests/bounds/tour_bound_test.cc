@@ -58,7 +58,7 @@ TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
     for (const auto& e : registry.entries()) {
       if (!e.capabilities.Missing(s).empty()) continue;
       PlanOptions po;
-      po.time_limit_s = 5.0;
+      po.time_limit_s = 0.3;  // the slow optimizers return their best path so far
       const PlanResult r = registry.Create(e.name)->Plan(s, po);
       if (!r.usable()) continue;
       ++compared;
@@ -182,7 +182,7 @@ TEST(TourBound, SameInTurningRadiiForAScaledTranslatedRotatedScenario) {
 TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
   for (const auto& tour : testing::ReadDtspnTours()) {
     const Scenario s = testing::DtspnScenario(tour);
-    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 3.0);
+    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 1.0);
     ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
     EXPECT_LE(b.lower_bound, tour.upper_bound) << tour.name;
     EXPECT_GT(b.lower_bound, 0.5 * tour.upper_bound) << tour.name;

@@ -22,8 +22,8 @@ add_dependencies(sensepath_experiments sensepath_version)
 add_executable(sensepath
   src/cli/main.cc src/cli/plan_flags.cc src/cli/plan.cc src/cli/verify.cc src/cli/planners.cc
   src/cli/demo.cc src/cli/dubins.cc src/cli/landscape.cc src/cli/generate.cc
-  src/cli/experiment.cc src/cli/merge.cc src/cli/report.cc)
-target_link_libraries(sensepath PRIVATE sensepath::experiments CLI11::CLI11)
+  src/cli/experiment.cc src/cli/merge.cc src/cli/report.cc src/cli/bound.cc)
+target_link_libraries(sensepath PRIVATE sensepath::experiments sensepath::bounds CLI11::CLI11)
 
 if(SENSEPATH_BUILD_BENCHMARKS)
   add_subdirectory(bench)

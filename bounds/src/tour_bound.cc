@@ -259,9 +259,20 @@ class Relaxation {
       }
       return;
     }
-    const int edges = static_cast<int>(scenario_.sensor.vertices().size());
+    const auto& v = scenario_.sensor.vertices();
+    const auto& normals = scenario_.sensor.normals();
+    const int edges = static_cast<int>(v.size());
     const int ne = options_.edge_pieces;
-    for (int e = 0; e < edges; ++e)
+    for (int e = 0; e < edges; ++e) {
+      // In the body frame a fixed target moves at db/ds = (-1 + u b_y, -u b_x) with turn rate
+      // |u| <= 1/rho, so it crosses edge e (outward normal n) inward only where
+      // n_x <= |u| |n_x b_y - n_y b_x| for some |u| <= 1/rho; the cross product is linear along
+      // the edge, largest at a vertex. Edges no target can enter through (the thesis
+      // rectangle's rear edge) hold no first sensing.
+      const Eigen::Vector2d& n = normals[e];
+      const auto cross = [&n](const Eigen::Vector2d& b) { return std::abs(n.x() * b.y() - n.y() * b.x()); };
+      if (n.x() > std::max(cross(v[e]), cross(v[(e + 1) % edges])) / rho_ * (1.0 + 1e-9) + 1e-12)
+        continue;
       for (int a = 0; a < ne; ++a)
         for (int h = 0; h < nh; ++h) {
           Piece p;
@@ -273,6 +284,7 @@ class Relaxation {
           p.h1 = ref + kTwoPi * (h + 1) / nh;
           AddPiece(p);
         }
+    }
   }
 
   // The disk of positions and the heading interval of a piece.

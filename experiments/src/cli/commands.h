@@ -27,6 +27,7 @@ Command AddGenerateCommand(CLI::App& parent);
 Command AddExperimentCommand(CLI::App& parent);
 Command AddMergeCommand(CLI::App& parent);
 Command AddReportCommand(CLI::App& parent);
+Command AddBoundCommand(CLI::App& parent);
 
 /// --scenario / --format / --turn-radius, shared by the verbs that read one scenario. A DTSPN
 /// instance is read only when asked for (--format dtspn), with its turn radius.

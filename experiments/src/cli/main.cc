@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       sensepath::cli::AddExperimentCommand(app),
       sensepath::cli::AddMergeCommand(app),
       sensepath::cli::AddReportCommand(app),
+      sensepath::cli::AddBoundCommand(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string verb = argv[1];

@@ -7,7 +7,10 @@
 // Why it is a lower bound. Let P be any path that senses every target and S_i target i's
 // sensing set in configuration space. Targets the start already senses are dropped (a
 // relaxation). Every other target is first sensed where P enters S_i from outside, on the
-// boundary of S_i: for a footprint, with the target on the footprint's boundary; for a disk
+// boundary of S_i: for a footprint, with the target on an edge it can cross inward (in the body
+// frame the target moves at (-1 + u b_y, -u b_x) for turn rate |u| <= 1/rho, so an edge whose
+// outward normal n has n_x > max |n x b| / rho over the edge, the thesis rectangle's rear
+// edge, is never crossed inward); for a disk
 // (sensor or region), on its circle with the heading pointing into it or along it (the distance
 // to the centre does not grow there). The entries occur along P in some order, and the piece of
 // P between two consecutive entries is a path between them, so |P| >= the sum of the Dubins
@@ -44,7 +47,7 @@ struct TourBoundOptions {
   int heading_pieces = 4;   ///< heading intervals per boundary piece in the first partition
   /// Stop once upper / lower - 1 is at most this (with an upper bound given).
   double gap_tolerance = 1e-3;
-  int max_rounds = 200;     ///< refinement rounds (the stop when no upper bound is given)
+  int max_rounds = 2000;    ///< relaxed tour solves (the stop when no upper bound is given)
   int max_cells = 3000;     ///< cells over all targets (memory: their edges, max_cells^2)
   /// States of one relaxed tour search; a search stopped there still gives a valid bound.
   int64_t max_states = 2000000;

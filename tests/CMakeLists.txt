@@ -49,8 +49,9 @@ sensepath_add_test(cli_test
 add_dependencies(cli_test sensepath)
 
 sensepath_add_test(bounds_test
-  SOURCES bounds/edge_bound_test.cc bounds/tour_bound_test.cc
+  SOURCES bounds/edge_bound_test.cc bounds/tour_bound_test.cc bounds/bound_cli_test.cc
   LIBS sensepath::bounds sensepath::dubins sensepath_test_support)
+add_dependencies(bounds_test sensepath)
 
 sensepath_add_test(linkage_test
   SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc

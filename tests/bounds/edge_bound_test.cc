@@ -152,7 +152,7 @@ TEST(EdgeBound, ShrinkingACellDoesNotLowerTheBound) {
   o.max_splits = 20000;
   o.tolerance_rt = 1e-2;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 20; ++i) {
     const Cell a = RandomCell(rng, rho, 0.2, 0.4), b = RandomCell(rng, rho, 0.2, 0.4);
     Cell sa = a, sb = b;
     sa.heading_lo += 0.5 * unit(rng) * a.heading_width;

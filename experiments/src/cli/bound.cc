@@ -26,8 +26,7 @@ Command AddBoundCommand(CLI::App& parent) {
     ScenarioFlags scenario;
     std::string planner;
     std::vector<std::string> opts;
-    double time_limit_s = 0.0;
-    CLI::Option* time_limit_flag = nullptr;
+    LimitFlags limits;
     bool json = false;
   };
   auto a = std::make_shared<Args>();
@@ -40,8 +39,7 @@ Command AddBoundCommand(CLI::App& parent) {
                   "Planner for the upper bound (default: the first of touring, optimal, "
                   "dubins-global, nilrta that serves the scenario)");
   app->add_option("--opt", a->opts, "Bound option key=value (repeatable; arc_pieces, ...)");
-  a->time_limit_flag = app->add_option("--time-limit", a->time_limit_s,
-                                       "Wall-time limit, s, half for the planner (default none)");
+  a->limits.AddTo(*app);  // the time limit is shared: half for the planner, the rest for the bound
   app->add_flag("--json", a->json, "Print one JSON object");
   return {app, [a]() -> int {
             const Scenario scenario = a->scenario.Read();
@@ -53,12 +51,9 @@ Command AddBoundCommand(CLI::App& parent) {
               if (const std::string error = OptionsError(options); !error.empty())
                 throw InputError("bound: " + error);
             }
-            double limit = std::numeric_limits<double>::infinity();
-            if (a->time_limit_flag->count() > 0) {
-              if (!(a->time_limit_s > 0.0) || !std::isfinite(a->time_limit_s))
-                throw InputError("--time-limit must be a positive number");
-              limit = a->time_limit_s;
-            }
+            PlanOptions po;
+            a->limits.ApplyTo(po);
+            const double limit = po.time_limit_s;
             const auto registry = experiments::BuiltinRegistry();
             std::string name = a->planner;
             if (name.empty()) {
@@ -71,7 +66,6 @@ Command AddBoundCommand(CLI::App& parent) {
             PlanResult plan;
             double upper = std::numeric_limits<double>::infinity();
             if (!name.empty()) {
-              PlanOptions po;
               po.time_limit_s = 0.5 * limit;
               plan = registry.Create(name)->Plan(scenario, po);
               if (plan.status == PlanStatus::kInvalidInput) throw InputError(plan.message);

@@ -641,7 +641,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.message = "bound: max_rounds reached";
       break;
     }
-    if (relax.TightenAlong(sol.pieces)) continue;  // solve again before splitting
+    relax.TightenAlong(sol.pieces);
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;
     if (!split) {

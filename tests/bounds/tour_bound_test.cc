@@ -192,6 +192,26 @@ TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
   }
 }
 
+TEST(TourBound, BestFirstSearchBeyondTheDynamicProgrammeIsAValidBound) {
+  // Fourteen disk regions in a row ahead of the start: the straight line that reaches the last
+  // one is the shortest path that senses them all, 13.7 turn radii, so the bound may not pass it.
+  Scenario s;
+  s.vehicle.turn_radius = 1.0;
+  s.start = {0.0, 0.0, 0.0};
+  for (int k = 1; k <= 14; ++k) {
+    s.targets.push_back({static_cast<double>(k), 0.0});
+    s.regions.push_back(0.3);
+  }
+  TourBoundOptions o;
+  o.max_rounds = 5;
+  const TourBound b = TourLowerBound(s, o, 13.7);
+  ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+  EXPECT_LE(b.lower_bound, 13.7 + 1e-9);
+  // Loose after a few rounds (the first cells' position disks are close to each other, so their
+  // edges are near the straight distance between them), but not trivial.
+  EXPECT_GT(b.lower_bound, 0.55 * 13.7);
+}
+
 TEST(TourBound, BadInputIsInvalidInput) {
   Scenario s = experiments::DemoScenario();
   s.vehicle.turn_radius = -1.0;

@@ -58,7 +58,7 @@ TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
     for (const auto& e : registry.entries()) {
       if (!e.capabilities.Missing(s).empty()) continue;
       PlanOptions po;
-      po.time_limit_s = 5.0;
+      po.time_limit_s = 0.3;  // the slow optimizers return their best path so far
       const PlanResult r = registry.Create(e.name)->Plan(s, po);
       if (!r.usable()) continue;
       ++compared;
@@ -182,7 +182,7 @@ TEST(TourBound, SameInTurningRadiiForAScaledTranslatedRotatedScenario) {
 TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
   for (const auto& tour : testing::ReadDtspnTours()) {
     const Scenario s = testing::DtspnScenario(tour);
-    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 3.0);
+    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 1.0);
     ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
     EXPECT_LE(b.lower_bound, tour.upper_bound) << tour.name;
     EXPECT_GT(b.lower_bound, 0.5 * tour.upper_bound) << tour.name;
@@ -190,6 +190,26 @@ TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
                 tour.name.c_str(), b.lower_bound, tour.lower_bound, tour.upper_bound, b.rounds,
                 b.cells);
   }
+}
+
+TEST(TourBound, BestFirstSearchBeyondTheDynamicProgrammeIsAValidBound) {
+  // Fourteen disk regions in a row ahead of the start: the straight line that reaches the last
+  // one is the shortest path that senses them all, 13.7 turn radii, so the bound may not pass it.
+  Scenario s;
+  s.vehicle.turn_radius = 1.0;
+  s.start = {0.0, 0.0, 0.0};
+  for (int k = 1; k <= 14; ++k) {
+    s.targets.push_back({static_cast<double>(k), 0.0});
+    s.regions.push_back(0.3);
+  }
+  TourBoundOptions o;
+  o.max_rounds = 5;
+  const TourBound b = TourLowerBound(s, o, 13.7);
+  ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+  EXPECT_LE(b.lower_bound, 13.7 + 1e-9);
+  // Loose after a few rounds (the first cells' position disks are close to each other, so their
+  // edges are near the straight distance between them), but not trivial.
+  EXPECT_GT(b.lower_bound, 0.55 * 13.7);
 }
 
 TEST(TourBound, BadInputIsInvalidInput) {

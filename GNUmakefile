@@ -4,7 +4,7 @@ JOBS ?= 2
 BUILD := build
 SENSEPATH := $(BUILD)/bin/sensepath
 
-.PHONY: all build deps demo test test-asan fuzz bench figures paper clean
+.PHONY: all build deps demo test property test-asan fuzz bench figures paper clean
 
 all: build
 
@@ -21,7 +21,11 @@ demo: deps build
 	$(SENSEPATH) demo --svg demo.svg
 
 test: deps build
-	ctest --preset release -j $(JOBS)
+	ctest --preset release -j $(JOBS) --label-exclude property
+
+# The property tests of every planner at full size (tests/properties, label `property`).
+property: deps build
+	ctest --preset release --label-regex property
 
 build-asan/CMakeCache.txt:
 	cmake --preset asan

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(sensepath_test_support STATIC support/scenarios.cc support/independent.cc support/cli.cc
-            support/dtspn.cc)
+            support/dtspn.cc support/transforms.cc)
 target_include_directories(sensepath_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sensepath_test_support PUBLIC sensepath::experiments GTest::gtest)
 # The end-to-end fixture (support/cli.h) finds configs and scripts in the source tree.
@@ -107,6 +107,16 @@ if(TARGET sensepath_python)
       "PYTHONPATH=${SENSEPATH_PYTHON_DIR};SENSEPATH_BIN=${CMAKE_BINARY_DIR}/bin/sensepath;SENSEPATH_SOURCE=${CMAKE_SOURCE_DIR};SENSEPATH_CACHE_DIR=${CMAKE_BINARY_DIR}/python/cache;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python/matplotlib")
   endforeach()
 endif()
+
+# Properties of every registered planner (tests/properties): a small share in `make test`; the
+# `property` label runs 500 scenarios per planner (over 10,000 in all) and is left out of
+# `make test` (run it with `make property`).
+sensepath_add_test(properties_test
+  SOURCES properties/planner_properties_test.cc
+  LIBS sensepath::experiments sensepath_test_support)
+add_test(NAME Property.EveryPlannerOnThousandsOfScenarios COMMAND properties_test)
+set_tests_properties(Property.EveryPlannerOnThousandsOfScenarios PROPERTIES LABELS property
+  TIMEOUT 14400 ENVIRONMENT "${SENSEPATH_TEST_ENVIRONMENT};SENSEPATH_PROPERTY_SCENARIOS=500;SENSEPATH_PROPERTY_INVARIANCE=10")
 
 # Every GoogleTest test of this file with the environment of SENSEPATH_TEST_ENVIRONMENT (caches
 # in the build tree); after the last sensepath_add_test.

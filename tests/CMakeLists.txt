@@ -49,7 +49,7 @@ sensepath_add_test(cli_test
 add_dependencies(cli_test sensepath)
 
 sensepath_add_test(linkage_test
-  SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc
+  SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc linkage/limits_test.cc
   LIBS sensepath::linkage sensepath_test_support)
 
 # End-to-end tests of the experiment verbs and the quick figure pipeline.

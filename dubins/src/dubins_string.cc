@@ -1,6 +1,7 @@
 #include "sensepath/dubins/dubins_string.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <sstream>
 
@@ -81,13 +82,25 @@ Path ReducedStringPath(const StringProblem& problem, const std::vector<int>& ord
   return StringPath(problem, order, ReducedHeadings(problem, order, psi1));
 }
 
-std::vector<std::vector<int>> AllOrders(int n) {
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<std::vector<int>> all;
-  do all.push_back(order);
-  while (std::next_permutation(order.begin(), order.end()));
-  return all;
+OrderSequence::OrderSequence(const std::string& fixed, int n) : fixed_(!fixed.empty()) {
+  if (fixed_) {
+    current_ = ParseOrder(fixed, n);
+    return;
+  }
+  current_.resize(n);
+  std::iota(current_.begin(), current_.end(), 0);
+  for (int k = 2; k <= n; ++k) size_ *= k;
+}
+
+bool OrderSequence::Next(std::vector<int>* order) {
+  if (done_) return false;
+  if (started_ && (fixed_ || !std::next_permutation(current_.begin(), current_.end()))) {
+    done_ = true;
+    return false;
+  }
+  started_ = true;
+  *order = current_;
+  return true;
 }
 
 std::vector<int> ParseOrder(const std::string& text, int n) {

@@ -48,16 +48,7 @@ class ObjectiveNlp : public Ipopt::TNLP {
     return std::isfinite(obj);
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
-    std::vector<double> p(x, x + n);
-    for (Index i = 0; i < n; ++i) {
-      const double xi = p[i];
-      p[i] = xi + fd_step_;
-      const double up = eval_(p);
-      p[i] = xi - fd_step_;
-      const double down = eval_(p);
-      p[i] = xi;
-      grad[i] = (up - down) / (2.0 * fd_step_);
-    }
+    CentralDifferenceGradient(eval_, std::vector<double>(x, x + n), fd_step_, grad);
     return !eval_.stopped();
   }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
@@ -111,6 +102,10 @@ SearchReport IpoptSearch(Evaluator& eval, const IpoptOptions& o, const std::vect
     Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start));
     status = app->OptimizeTNLP(nlp);
     if (Ipopt::IsValid(app->Statistics())) report.iterations = app->Statistics()->IterationCount();
+  }
+  if (status == Ipopt::Maximum_Iterations_Exceeded) {
+    report.status = PlanStatus::kEvaluationLimit;
+    report.message = "max_iterations (" + std::to_string(o.max_iterations) + ") reached by Ipopt";
   }
   report.details = {{"ipopt_status", StatusName(status)},
                     {"ipopt_iterations", report.iterations},

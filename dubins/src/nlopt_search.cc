@@ -29,18 +29,9 @@ struct Context {
 // finite difference (2 d evaluations).
 double Callback(unsigned n, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
-  std::vector<double> p(x, x + n);
+  const std::vector<double> p(x, x + n);
   const double v = (*ctx->eval)(p);
-  if (grad) {
-    for (unsigned i = 0; i < n; ++i) {
-      std::vector<double> q = p;
-      q[i] = p[i] + ctx->fd_step;
-      const double up = (*ctx->eval)(q);
-      q[i] = p[i] - ctx->fd_step;
-      const double down = (*ctx->eval)(q);
-      grad[i] = (up - down) / (2.0 * ctx->fd_step);
-    }
-  }
+  if (grad) CentralDifferenceGradient(*ctx->eval, p, ctx->fd_step, grad);
   if (ctx->eval->stopped()) throw nlopt::forced_stop();
   return std::isfinite(v) ? v : 1e300;
 }
@@ -94,7 +85,15 @@ SearchReport NloptSearch(Evaluator& eval, const NloptOptions& o) {
   for (int i = 0; i < d; ++i) x0[i] = 0.5 * (b.lower[i] + b.upper[i]);
   const int64_t before = eval.evaluations();
   report.details["algorithm"] = o.algorithm;
-  report.details["result"] = Run(opt, ctx, x0);
+  const std::string result = Run(opt, ctx, x0);
+  report.details["result"] = result;
+  // DIRECT and the other global algorithms have no convergence test of their own at the usual
+  // tolerances: reaching max_evaluations is how they stop, and it is said so.
+  if (result == "MAXEVAL_REACHED") {
+    report.status = PlanStatus::kEvaluationLimit;
+    report.message = "max_evaluations (" + std::to_string(o.max_evaluations) + ") reached by " +
+                     o.algorithm;
+  }
   report.details["evaluations_global"] = eval.evaluations() - before;
   report.iterations = 1;
 
@@ -113,7 +112,13 @@ SearchReport NloptSearch(Evaluator& eval, const NloptOptions& o) {
     lopt.set_xtol_abs(o.x_tol);
     const int64_t mid = eval.evaluations();
     report.details["local_algorithm"] = o.local_algorithm;
-    report.details["local_result"] = Run(lopt, ctx, start);
+    const std::string local_result = Run(lopt, ctx, start);
+    report.details["local_result"] = local_result;
+    if (local_result == "MAXEVAL_REACHED") {
+      report.status = PlanStatus::kEvaluationLimit;
+      report.message += std::string(report.message.empty() ? "" : "; ") + "local_evaluations (" +
+                        std::to_string(o.local_evaluations) + ") reached by " + o.local_algorithm;
+    }
     report.details["evaluations_local"] = eval.evaluations() - mid;
     report.iterations = 2;
   }

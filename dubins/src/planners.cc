@@ -10,11 +10,6 @@
 
 namespace sensepath::dubins {
 
-std::vector<std::vector<int>> OrdersToSearch(const std::string& order, int n) {
-  if (order.empty()) return AllOrders(n);
-  return {ParseOrder(order, n)};
-}
-
 namespace {
 
 bool OrderSyntaxOk(const std::string& order, std::string* error) {
@@ -185,43 +180,62 @@ bool IpoptPlannerOptions::IsValid(std::string* error) const {
 
 // ---- the generic-search planners ----
 
-PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector<int>>& orders,
+PlanResult SearchOrders(const Parameterization& p, OrderSequence orders,
                         const std::function<SearchReport(Evaluator&)>& method,
                         const PlanOptions& options, Budget& budget, const Pose& start, double rho) {
   PlanResult result;
   result.path = Path(start, rho);
   double best = std::numeric_limits<double>::infinity();
-  std::vector<int> best_order;
+  std::vector<int> order, best_order;
   std::vector<double> best_x;
   nlohmann::json best_method;
-  for (size_t oi = 0; oi < orders.size(); ++oi) {
-    Evaluator eval(p.objective(orders[oi]), SearchBounds::Headings(p.dim), 0, &budget,
-                   options.record_trace ? &result.trace : nullptr, static_cast<double>(oi));
-    if (!std::isfinite(options.time_limit_s))
-      eval.set_max_grid_points(kMaxGridPoints / static_cast<double>(orders.size()));
+  int64_t searched = 0, limited = 0;
+  std::string limit_message;
+  char total[32];
+  std::snprintf(total, sizeof total, "%.4g", orders.size());
+  while (orders.Next(&order)) {
+    if (searched > 0 && budget.TimeUpNow()) {  // an evaluator evaluates its first point anyway
+      result.status = PlanStatus::kTimeLimit;
+      break;
+    }
+    Evaluator eval(p.objective(order), SearchBounds::Headings(p.dim), 0, &budget,
+                   options.record_trace ? &result.trace : nullptr, static_cast<double>(searched));
+    // Without a time limit a grid that cannot finish is refused; with one, any grid runs
+    // until the time is up.
+    eval.set_max_grid_points(std::isfinite(options.time_limit_s)
+                                 ? std::numeric_limits<double>::infinity()
+                                 : kMaxGridPoints / orders.size());
     const SearchReport report = method(eval);
+    ++searched;
     result.stats.evaluations += eval.evaluations();
     result.stats.iterations += report.iterations;
     if (eval.best_f() < best) {
       best = eval.best_f();
-      best_order = orders[oi];
+      best_order = order;
       best_x = eval.best_x();
       best_method = report.details;
       budget.MarkBest();
     }
     if (eval.status() == PlanStatus::kTimeLimit) {
       result.status = PlanStatus::kTimeLimit;
-      result.message = "time limit reached after " + std::to_string(oi + 1) + " of " +
-                       std::to_string(orders.size()) + " orders";
       break;
     }
+    if (report.status != PlanStatus::kOk) {
+      if (limited++ == 0) limit_message = report.message;
+    }
+  }
+  if (result.status == PlanStatus::kTimeLimit) {
+    result.message = "time limit reached after " + std::to_string(searched) + " of " + total + " orders";
+  } else if (limited > 0) {
+    result.status = PlanStatus::kEvaluationLimit;
+    result.message = limit_message + " (in " + std::to_string(limited) + " of " + total + " orders)";
   }
   if (best_order.empty()) return result;
   result.path = p.path(best_order, best_x);
   result.details = {{"order", best_order},
                     {p.variables, best_x},
                     {"string_length", best},
-                    {"orders_searched", orders.size()},
+                    {"orders_searched", searched},
                     {"free_variables", p.dim},
                     {"method", best_method}};
   if (p.describe) result.details.update(p.describe(best_order, best_x));
@@ -250,7 +264,7 @@ PlanResult SearchPlanner<OptionsT>::DoPlan(const Scenario& scenario, const PlanO
       return nlohmann::json{{"headings", ReducedHeadings(problem, order, x[0])}};
     };
   return SearchOrders(
-      p, OrdersToSearch(options_.order, n),
+      p, OrderSequence(options_.order, n),
       [&](Evaluator& eval) { return RunMethod(options_, eval, options.seed); }, options, budget,
       scenario.start, problem.rho);
 }

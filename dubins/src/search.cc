@@ -60,6 +60,19 @@ double Evaluator::operator()(const std::vector<double>& x_in) {
   return v;
 }
 
+void CentralDifferenceGradient(Evaluator& eval, const std::vector<double>& x, double step,
+                               double* grad) {
+  std::vector<double> q = x;
+  for (int i = 0; i < eval.dim(); ++i) {
+    q[i] = x[i] + step;
+    const double up = eval(q);
+    q[i] = x[i] - step;
+    const double down = eval(q);
+    q[i] = x[i];
+    grad[i] = (up - down) / (2.0 * step);
+  }
+}
+
 namespace {
 
 void CheckGridSize(const Evaluator& eval, int points) {
@@ -129,9 +142,14 @@ SearchReport BracketSearch(Evaluator& eval, const BracketOptions& o) {
   if (eval.dim() == 0) return GridSearch(eval, 1);
   double step = CoarseGrid(eval, o.initial_step);
   const int half = std::max(1, static_cast<int>(std::lround(1.0 / o.step_factor)));
-  while (!eval.stopped() && report.iterations < o.max_iterations) {
+  while (!eval.stopped() && step / half >= o.min_step) {
+    if (report.iterations >= o.max_iterations) {
+      report.status = PlanStatus::kEvaluationLimit;
+      report.message = "max_iterations (" + std::to_string(o.max_iterations) +
+                       " refinements) reached before the step fell below min_step";
+      break;
+    }
     const double next = step / half;
-    if (next < o.min_step) break;
     GridAround(eval, eval.best_x(), half, next);  // the interval is the old step either side
     step = next;
     ++report.iterations;
@@ -145,7 +163,13 @@ SearchReport BracketBoundarySearch(Evaluator& eval, const BoundaryOptions& o) {
   if (eval.dim() == 0) return GridSearch(eval, 1);
   double h = CoarseGrid(eval, o.initial_step);
   std::vector<double> x;
-  while (!eval.stopped() && report.iterations < o.max_iterations && h / 2 >= o.min_step) {
+  while (!eval.stopped() && h / 2 >= o.min_step) {
+    if (report.iterations >= o.max_iterations) {
+      report.status = PlanStatus::kEvaluationLimit;
+      report.message = "max_iterations (" + std::to_string(o.max_iterations) +
+                       " halvings) reached before the half interval fell below min_step";
+      break;
+    }
     h /= 2;
     const std::vector<double> centre = eval.best_x();
     for (int i = 0; i < eval.dim() && !eval.stopped(); ++i) {
@@ -215,13 +239,22 @@ SearchReport ParabolaSearch(Evaluator& eval, const ParabolaOptions& o) {
   if (eval.dim() == 0) return GridSearch(eval, 1);
   double h = CoarseGrid(eval, o.initial_step);
   int sweeps = 0;
+  bool converged = false;  // the method's own test: a sweep improved f by less than f_tol
   while (!eval.stopped() && sweeps < o.max_sweeps) {
     const double before = eval.best_f();
     for (int i = 0; i < eval.dim() && !eval.stopped(); ++i)
       report.iterations += ParabolaLine(eval, i, h, o);
     ++sweeps;
-    if (before - eval.best_f() < o.f_tol) break;
+    if (before - eval.best_f() < o.f_tol) {
+      converged = true;
+      break;
+    }
     h = std::max(0.1 * h, 10.0 * o.x_tol);
+  }
+  if (!eval.stopped() && !converged) {
+    report.status = PlanStatus::kEvaluationLimit;
+    report.message = "max_sweeps (" + std::to_string(o.max_sweeps) +
+                     ") reached before a sweep improved the length by less than f_tol";
   }
   report.details = {{"sweeps", sweeps}, {"parabola_steps", report.iterations}};
   return report;

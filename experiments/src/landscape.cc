@@ -1,6 +1,7 @@
 #include "sensepath/experiments/landscape.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <sstream>
 
@@ -51,6 +52,16 @@ dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequ
   if (r.dim0 < 0 || r.dim0 >= dim) throw InputError("--dims: variable out of range 0.." + std::to_string(dim - 1));
   if (r.dim1 >= dim || r.dim1 == r.dim0) throw InputError("--dims: second variable out of range or repeated");
   if (r.points < 2 || r.points > 100000) throw InputError("--points must be in 2..100000");
+  // A 2-D grid grows as points^2 (and its CSV with it): refuse one that cannot finish.
+  const double total = r.dim1 >= 0 ? static_cast<double>(r.points) * r.points : r.points;
+  if (total > kMaxLandscapePoints) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "--points %d over two variables is %.3g grid points, over the limit of %.3g; "
+                  "use --points %d or fewer", r.points, total, kMaxLandscapePoints,
+                  static_cast<int>(std::sqrt(kMaxLandscapePoints)));
+    throw InputError(text);
+  }
   std::vector<double> base = r.base.empty() ? std::vector<double>(dim, 0.0) : r.base;
   if (static_cast<int>(base.size()) != dim)
     throw InputError("--base needs " + std::to_string(dim) + " values");

@@ -70,10 +70,10 @@ PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
                                                   const PlanOptions& options, Budget& budget) const {
   const LinkageProblem problem = options_.Problem(scenario);
   const int n = problem.size();
-  const auto orders = dubins::OrdersToSearch(options_.order, n);
+  const dubins::OrderSequence orders(options_.order, n);
   if constexpr (std::is_same_v<SearchOptionsT, GridOptions>) {
     const double p = std::max(1.0, std::round(360.0 / options_.resolution_deg));
-    const double strings = static_cast<double>(orders.size()) * std::pow(p, problem.dim());
+    const double strings = orders.size() * std::pow(p, problem.dim());
     if (!std::isfinite(options.time_limit_s))
       dubins::CheckGridStrings(this->name(), strings, options_.max_strings);
   }

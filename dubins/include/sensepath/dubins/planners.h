@@ -1,14 +1,16 @@
 #pragma once
 // The constrained-end planners (thesis §2.2): Dubins strings through the targets, the free
 // variables the headings into the first n - 1 targets (the last is the optimal attack heading).
-// Every planner searches all n! orders, or the one given by `order=2,0,1`, and reports the
+// Every planner searches all n! orders one after another (made as they are reached, never all
+// held at once), or the one given by `order=2,0,1`, and reports the
 // string order and headings it chose in details ("order", "headings"), the evaluations of the
 // heading objective in stats.evaluations, the method's iterations in stats.iterations.
 //
 //   dubins-global            §2.2.1  every heading on a grid of `resolution_deg`: n! p^(n-1)
-//                                    strings, on std::threads, from cached segment tables
-//                                    (n^2 p^2 doubles; status memory_limit beyond
-//                                    PlanOptions::memory_limit_mb, default 2 GB; no trace)
+//                                    strings, on std::threads, from segment tables built as
+//                                    the orders reach them (p^2 doubles per pair of targets;
+//                                    status memory_limit past PlanOptions::memory_limit_mb,
+//                                    whose default is every planner's; no trace)
 //   dubins-bracket           §2.2.2  Fig. 2.4: coarse grid, recentre, shrink interval and step
 //   dubins-bracket-boundary  §2.2.2  Fig. 2.5: halve the interval, evaluate only its bounds
 //   dubins-parabola          §2.2.2  parabola through three points, its vertex the next guess
@@ -26,9 +28,6 @@
 #include "sensepath/dubins/search.h"
 
 namespace sensepath::dubins {
-
-/// The orders a planner searches: all n! (lexicographic) or the one of `order`.
-std::vector<std::vector<int>> OrdersToSearch(const std::string& order, int n);
 
 /// A brute-force grid planner without a time limit refuses, with an InputError naming
 /// `max_strings`, a grid of more strings than that (n! p^k grows past any patience within a
@@ -126,10 +125,12 @@ SearchReport RunMethod(const ParabolaPlannerOptions& o, Evaluator& eval, uint64_
 SearchReport RunMethod(const NloptPlannerOptions& o, Evaluator& eval, uint64_t seed);
 SearchReport RunMethod(const IpoptPlannerOptions& o, Evaluator& eval, uint64_t seed);
 
-/// Runs `method` on every order and keeps the shortest string; fills the path (from `start` at
-/// radius `rho`), evaluations, iterations, the time-limit status, the trace and details
-/// ("order", the winning point, "string_length", "orders_searched", "free_variables", "method").
-PlanResult SearchOrders(const Parameterization& p, const std::vector<std::vector<int>>& orders,
+/// Runs `method` on every order of `orders` and keeps the shortest string; fills the path (from
+/// `start` at radius `rho`), evaluations, iterations, the trace and details ("order", the
+/// winning point, "string_length", "orders_searched", "free_variables", "method"). The status
+/// is time_limit when the time ran out (checked between orders too), else evaluation_limit when
+/// the method's own budget ended its search of any order, else ok.
+PlanResult SearchOrders(const Parameterization& p, OrderSequence orders,
                         const std::function<SearchReport(Evaluator&)>& method,
                         const PlanOptions& options, Budget& budget, const Pose& start, double rho);
 

@@ -73,11 +73,21 @@ class Evaluator {
   double max_grid_points_ = kMaxGridPoints;
 };
 
-/// What a method reports besides the evaluator's best point.
+/// What a method reports besides the evaluator's best point. `status` is kEvaluationLimit when
+/// one of the method's own budgets (evaluations, iterations, refinements, sweeps) ended it
+/// before its convergence test did, with `message` naming that budget; kOk otherwise (the
+/// evaluator's status says whether time or its evaluation budget stopped it).
 struct SearchReport {
   int64_t iterations = 0;
+  PlanStatus status = PlanStatus::kOk;
+  std::string message;
   nlohmann::json details = nlohmann::json::object();
 };
+
+/// The gradient of the evaluator's objective at x by central differences of step `step`
+/// (2 d evaluations): for the gradient methods when the objective has no analytic gradient.
+void CentralDifferenceGradient(Evaluator& eval, const std::vector<double>& x, double step,
+                               double* grad);
 
 
 /// Full grid of `points` per coordinate over the bounds (points^d evaluations), the best

@@ -21,6 +21,9 @@ struct LandscapeRequest {
   KeyValues linkage;              ///< linkage geometry: standoff, offset, breakage
 };
 
+/// The most grid points a landscape evaluates (2000 x 2000 in 2-D; seconds, and an 80 MB CSV).
+inline constexpr double kMaxLandscapePoints = 4e6;
+
 /// The grid; throws InputError naming a bad field (unknown param, dims out of range, ...).
 dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& request);
 /// The free variables of the parameterization for `scenario` (n - 1, 1, or n; 2n for linkage

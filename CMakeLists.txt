@@ -28,8 +28,10 @@ find_package(Threads REQUIRED)
 
 include(cmake/SensepathHelpers.cmake)
 
-# Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete} -> core.
+# Dependency arrows point one way: experiments -> {dubins, linkage, discrete} -> search -> core
+# (discrete needs only core).
 add_subdirectory(core)
+add_subdirectory(search)
 add_subdirectory(dubins)
 add_subdirectory(linkage)
 add_subdirectory(discrete)

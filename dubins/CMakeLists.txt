@@ -1,14 +1,11 @@
 # sensepath::dubins: Dubins paths, optimal attack heading, Dubins strings and the
-# constrained-end optimizers (thesis §1.2.2, ch. 2).
-find_package(NLopt REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-
+# heading parameterizations of the constrained-end searches with the global grid planner
+# (thesis §1.2.2, ch. 2).
 sensepath_add_library(dubins
-  SOURCES src/dubins_path.cc src/attack_heading.cc src/dubins_string.cc src/search.cc
-          src/nlopt_search.cc src/ipopt_search.cc src/planners.cc src/global.cc src/register.cc
-  PUBLIC_DEPS sensepath::core
-  PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+  SOURCES src/dubins_path.cc src/attack_heading.cc src/dubins_string.cc src/headings.cc
+          src/planners.cc src/global.cc src/register.cc
+  PUBLIC_DEPS sensepath::core sensepath::search
+  PRIVATE_DEPS Threads::Threads)
 
 # The one-pair and the many-pairs kernels do the same IEEE operations in the same order, so that
 # they give the same lengths to the last bit (tested): no fused multiply-add contraction.

@@ -33,6 +33,7 @@ list(GET OMPL_LIBRARIES 0 SENSEPATH_OMPL_LIBRARY)
 sensepath_add_test(dubins_test
   SOURCES dubins/dubins_path_test.cc dubins/dubins_boundary_test.cc dubins/attack_heading_test.cc
           dubins/planners_test.cc dubins/dtspn_tours_test.cc
+          dubins/gradient_test.cc
   LIBS sensepath::dubins sensepath_test_support ${SENSEPATH_OMPL_LIBRARY})
 target_include_directories(dubins_test PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_definitions(dubins_test PRIVATE SENSEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -47,6 +48,10 @@ sensepath_add_test(cli_test
   SOURCES cli/cli_test.cc cli/dubins_cli_test.cc cli/formats_cli_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 add_dependencies(cli_test sensepath)
+
+sensepath_add_test(search_test
+  SOURCES search/search_test.cc
+  LIBS sensepath::search)
 
 sensepath_add_test(linkage_test
   SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc linkage/limits_test.cc

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <sstream>
 
 #include "sensepath/core/error.h"
 #include "sensepath/dubins/attack_heading.h"
@@ -57,6 +55,87 @@ Path StringPath(const StringProblem& problem, const std::vector<int>& order,
   return path;
 }
 
+namespace {
+
+// The derivative of a shortest path's length in its end headings is the heading costate of
+// Pontryagin's principle (Boissonnat, Cerezo & Leblond 1994 for Dubins paths): with
+// H = 1 + lambda . u(psi) + lambda_psi kappa, lambda is constant and lambda_psi(p) =
+// lambda x (p - q) for any point q where lambda_psi vanishes (on the straight, or at the
+// switches of a CCC word), so dL/dpsi_end = -lambda_psi(end) and dL/dpsi_start =
+// lambda_psi(start) (the signs of this lambda's orientation; checked against differences). Returns false where the word gives no such point (a single arc, two
+// arcs): there the caller takes central differences.
+struct Costate {
+  Eigen::Vector2d lambda, q;
+  double at(const Pose& p) const { return lambda.x() * (p.y - q.y()) - lambda.y() * (p.x - q.x()); }
+};
+
+bool HeadingCostate(const Path& path, Costate* c) {
+  const auto& segs = path.segments();
+  const std::vector<Pose> knots = path.Knots();
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (segs[i].kind == SegmentKind::kStraight) {  // H = 0 on it: lambda = -u
+      c->lambda = -Eigen::Vector2d(std::cos(knots[i].heading), std::sin(knots[i].heading));
+      c->q = {knots[i].x, knots[i].y};
+      return true;
+    }
+  if (segs.size() != 3) return false;
+  // CCC: lambda_psi = 0 at both switches, so lambda is along P2 - P1, scaled so that H = 0 there.
+  const Eigen::Vector2d p1(knots[1].x, knots[1].y), p2(knots[2].x, knots[2].y);
+  const Eigen::Vector2d d = p2 - p1;
+  const double norm = d.norm();
+  if (!(norm > 1e-9 * path.turn_radius())) return false;
+  const double along = d.dot(Eigen::Vector2d(std::cos(knots[1].heading), std::sin(knots[1].heading))) / norm;
+  if (!(std::abs(along) > 1e-9)) return false;
+  c->lambda = -d / (norm * along);
+  c->q = p1;
+  return true;
+}
+
+}  // namespace
+
+double StringLengthAndGradient(const StringProblem& problem, const std::vector<int>& order,
+                               const std::vector<double>& psi, double* grad) {
+  CheckSizes(problem, order, psi.size());
+  const size_t n = order.size();
+  const double rho = problem.rho;
+  std::fill(grad, grad + psi.size(), 0.0);
+  double total = 0.0;
+  Pose at = problem.start;
+  // Leg i ends at order[i] with heading psi[i] (i < n - 1); the last leg is the attack path.
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& t = problem.targets[order[i]];
+    const bool last = i + 1 == n;
+    Path leg;
+    Pose next{t.x(), t.y(), last ? 0.0 : psi[i]};
+    if (last) {
+      const RelaxedPath r = ShortestToPoint(at, t, rho);
+      total += r.length();
+      leg = r.ToPath(at);
+    } else {
+      const DubinsPath d = DubinsShortest(at, next, rho);
+      total += d.length();
+      leg = d.ToPath(at);
+    }
+    Costate c;
+    if (HeadingCostate(leg, &c)) {
+      if (i > 0) grad[i - 1] += c.at(at);
+      if (!last) grad[i] -= c.at(next);
+    } else {
+      // No costate point: central differences of this leg in its end headings.
+      const double h = 1e-7;
+      auto length = [&](double a, double b) {
+        const Pose from{at.x, at.y, a};
+        return last ? ShortestToPoint(from, t, rho).length()
+                    : DubinsShortestLength(from, {t.x(), t.y(), b}, rho);
+      };
+      if (i > 0) grad[i - 1] += (length(at.heading + h, next.heading) - length(at.heading - h, next.heading)) / (2 * h);
+      if (!last) grad[i] += (length(at.heading, next.heading + h) - length(at.heading, next.heading - h)) / (2 * h);
+    }
+    at = next;
+  }
+  return total;
+}
+
 std::vector<double> ReducedHeadings(const StringProblem& problem, const std::vector<int>& order,
                                     double psi1) {
   CheckSizes(problem, order, order.size() - 1);
@@ -80,94 +159,6 @@ double ReducedStringLength(const StringProblem& problem, const std::vector<int>&
 
 Path ReducedStringPath(const StringProblem& problem, const std::vector<int>& order, double psi1) {
   return StringPath(problem, order, ReducedHeadings(problem, order, psi1));
-}
-
-OrderSequence::OrderSequence(const std::string& fixed, int n) : fixed_(!fixed.empty()) {
-  if (fixed_) {
-    current_ = ParseOrder(fixed, n);
-    return;
-  }
-  current_.resize(n);
-  std::iota(current_.begin(), current_.end(), 0);
-  for (int k = 2; k <= n; ++k) size_ *= k;
-}
-
-bool OrderSequence::Next(std::vector<int>* order) {
-  if (done_) return false;
-  if (started_ && (fixed_ || !std::next_permutation(current_.begin(), current_.end()))) {
-    done_ = true;
-    return false;
-  }
-  started_ = true;
-  *order = current_;
-  return true;
-}
-
-std::vector<int> ParseOrder(const std::string& text, int n) {
-  std::vector<int> order;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    int v = -1;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
-      throw InputError("order: '" + item + "' is not a target index");
-    order.push_back(v);
-  }
-  std::vector<int> sorted = order;
-  std::sort(sorted.begin(), sorted.end());
-  for (int i = 0; i < static_cast<int>(sorted.size()); ++i)
-    if (sorted[i] != i || static_cast<int>(sorted.size()) != n)
-      throw InputError("order '" + text + "' must be a permutation of 0.." + std::to_string(n - 1));
-  if (static_cast<int>(order.size()) != n)
-    throw InputError("order '" + text + "' must list all " + std::to_string(n) + " targets");
-  return order;
-}
-
-std::string OrderToString(const std::vector<int>& order) {
-  std::string s;
-  for (size_t i = 0; i < order.size(); ++i) {
-    if (i) s += ',';
-    s += std::to_string(order[i]);
-  }
-  return s;
-}
-
-Objective HeadingObjective(const StringProblem& problem, std::vector<int> order, bool reduced) {
-  if (reduced) {
-    return [problem, order](const std::vector<double>& x) {
-      return ReducedStringLength(problem, order, x.at(0));
-    };
-  }
-  return [problem, order](const std::vector<double>& x) { return StringLength(problem, order, x); };
-}
-
-Landscape EvaluateLandscape(const Objective& f, const std::vector<double>& base, int dim0, int n0,
-                            int dim1, int n1, double lower, double upper) {
-  if (dim0 < 0 || dim0 >= static_cast<int>(base.size()) || n0 < 1 ||
-      dim1 >= static_cast<int>(base.size()) || (dim1 >= 0 && (n1 < 1 || dim1 == dim0)))
-    throw InputError("landscape: bad dimensions or point counts");
-  Landscape out;
-  out.dim0 = dim0;
-  out.dim1 = dim1;
-  for (int i = 0; i < n0; ++i) out.axis0.push_back(lower + (upper - lower) * i / n0);
-  if (dim1 >= 0)
-    for (int j = 0; j < n1; ++j) out.axis1.push_back(lower + (upper - lower) * j / n1);
-  const size_t rows = dim1 >= 0 ? out.axis1.size() : 1;
-  std::vector<double> x = base;
-  for (size_t j = 0; j < rows; ++j) {
-    if (dim1 >= 0) x[dim1] = out.axis1[j];
-    for (size_t i = 0; i < out.axis0.size(); ++i) {
-      x[dim0] = out.axis0[i];
-      out.values.push_back(f(x));
-    }
-  }
-  return out;
 }
 
 }  // namespace sensepath::dubins

@@ -21,7 +21,10 @@
 #include "sensepath/core/angle.h"
 #include "sensepath/dubins/attack_heading.h"
 #include "sensepath/dubins/dubins_path.h"
+#include "sensepath/dubins/dubins_string.h"
 #include "sensepath/dubins/planners.h"
+#include "sensepath/search/grid.h"
+#include "sensepath/search/orders.h"
 
 namespace sensepath::dubins {
 
@@ -59,7 +62,7 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
                                  Budget& budget) const {
   const StringProblem problem = StringProblem::From(scenario);
   const int n = problem.size();
-  OrderSequence orders(options_.order, n);
+  search::OrderSequence orders(options_.order, n);
   const int p = options_.points();
   const double rho = problem.rho;
   int threads = options_.threads > 0 ? options_.threads
@@ -68,7 +71,7 @@ PlanResult GlobalPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
 
   double total_strings = orders.size();
   for (int i = 0; i < n - 1; ++i) total_strings *= p;
-  if (!std::isfinite(options.time_limit_s)) CheckGridStrings(name(), total_strings, options_.max_strings);
+  if (!std::isfinite(options.time_limit_s)) search::CheckGridStrings(name(), total_strings, options_.max_strings);
 
   PlanResult result;
   result.path = Path(scenario.start, rho);

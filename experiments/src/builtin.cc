@@ -14,6 +14,13 @@ PlannerRegistry BuiltinRegistry() {
   return registry;
 }
 
+search::ParameterizationRegistry BuiltinParameterizations() {
+  search::ParameterizationRegistry registry;
+  dubins::RegisterDubinsParameterizations(registry);
+  linkage::RegisterLinkageParameterizations(registry);
+  return registry;
+}
+
 Scenario DemoScenario() {
   Scenario s;
   s.id = "demo";

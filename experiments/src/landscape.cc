@@ -7,41 +7,21 @@
 
 #include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
-#include "sensepath/linkage/planners.h"
+#include "sensepath/experiments/builtin.h"
 
 namespace sensepath::experiments {
 
-namespace {
-
-linkage::LinkageProblem LinkageLandscapeProblem(const Scenario& scenario, const KeyValues& options) {
-  linkage::GeometryOptions g;
-  OptionSet set;
-  g.Declare(set);
-  set.Apply(options, "linkage");
-  std::string error;
-  if (!g.IsValid(&error)) throw InputError("linkage: " + error);
-  return g.Problem(scenario);
-}
-
-}  // namespace
-
-int LandscapeDimension(const Scenario& scenario, const std::string& param, const KeyValues& linkage) {
-  const int n = static_cast<int>(scenario.targets.size());
-  // Both parameterizations are of open strings; the linkage's sensor point is placed by the
-  // footprint's polygon (§2.3).
+int LandscapeDimension(const Scenario& scenario, const std::string& param, const KeyValues& options) {
+  // Every parameterization is of open strings.
   if (scenario.closed()) throw InputError("landscape: closed tours are not supported");
-  if (param == "linkage" && (scenario.has_regions() || scenario.sensor.is_disk()))
-    throw InputError("landscape --param linkage: disk sensors and disk regions are not supported");
-  if (param == "linkage") return LinkageLandscapeProblem(scenario, linkage).dim();
-  if (!linkage.empty()) throw InputError("--opt applies to --param linkage only");
-  if (param == "dubins") return n - 1;
-  if (param == "dubins-reduced") return n >= 2 ? 1 : 0;
-  throw InputError("--param must be dubins, dubins-reduced or linkage, not '" + param + "'");
+  return BuiltinParameterizations().Create(param, scenario, options)->dim();
 }
 
-dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& r) {
-  const int n = static_cast<int>(scenario.targets.size());
-  const int dim = LandscapeDimension(scenario, r.param, r.linkage);
+search::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequest& r,
+                                   const search::ParameterizationRegistry& registry) {
+  if (scenario.closed()) throw InputError("landscape: closed tours are not supported");
+  const std::unique_ptr<search::Parameterization> p = registry.Create(r.param, scenario, r.options);
+  const int n = p->targets(), dim = p->dim();
   if (dim == 0) throw InputError("the " + r.param + " parameterization has no free variable here");
   std::vector<int> order = r.order;
   if (order.empty()) {
@@ -65,16 +45,11 @@ dubins::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequ
   std::vector<double> base = r.base.empty() ? std::vector<double>(dim, 0.0) : r.base;
   if (static_cast<int>(base.size()) != dim)
     throw InputError("--base needs " + std::to_string(dim) + " values");
-  const dubins::Objective f =
-      r.param == "linkage"
-          ? linkage::LinkageObjective(LinkageLandscapeProblem(scenario, r.linkage), order)
-          : dubins::HeadingObjective(dubins::StringProblem::From(scenario), order,
-                                     r.param == "dubins-reduced");
-  return dubins::EvaluateLandscape(f, base, r.dim0, r.points, r.dim1, r.dim1 >= 0 ? r.points : 0,
-                                   0.0, kTwoPi);
+  return search::EvaluateLandscape(p->For(order), base, r.dim0, r.points, r.dim1,
+                                   r.dim1 >= 0 ? r.points : 0, 0.0, kTwoPi);
 }
 
-Roughness MeasureRoughness(const dubins::Landscape& l, double turn_radius, double jump_rt_per_rad) {
+Roughness MeasureRoughness(const search::Landscape& l, double turn_radius, double jump_rt_per_rad) {
   Roughness out;
   int jumps = 0;
   double tv = 0.0;
@@ -104,7 +79,7 @@ Roughness MeasureRoughness(const dubins::Landscape& l, double turn_radius, doubl
   return out;
 }
 
-std::string LandscapeCsv(const dubins::Landscape& l) {
+std::string LandscapeCsv(const search::Landscape& l) {
   std::ostringstream o;
   o.precision(10);
   if (l.axis1.empty()) {

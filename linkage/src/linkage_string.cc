@@ -108,11 +108,4 @@ double LinkageStringLength(const LinkageProblem& p, const std::vector<int>& orde
   return total;
 }
 
-std::function<double(const std::vector<double>&)> LinkageObjective(LinkageProblem problem,
-                                                                   std::vector<int> order) {
-  return [problem = std::move(problem), order = std::move(order)](const std::vector<double>& x) {
-    return LinkageStringLength(problem, order, x);
-  };
-}
-
 }  // namespace sensepath::linkage

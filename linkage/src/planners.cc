@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "sensepath/core/error.h"
-#include "sensepath/dubins/dubins_string.h"
 
 namespace sensepath::linkage {
 
@@ -26,6 +25,8 @@ bool GeometryOptions::IsValid(std::string* error) const {
 }
 
 LinkageProblem GeometryOptions::Problem(const Scenario& scenario) const {
+  if (scenario.has_regions() || scenario.sensor.is_disk())
+    throw InputError("linkage: disk sensors and disk regions are not supported");
   LinkageProblem p;
   p.start = scenario.start;
   p.targets = scenario.targets;
@@ -40,52 +41,26 @@ LinkageProblem GeometryOptions::Problem(const Scenario& scenario) const {
   return p;
 }
 
-void GridOptions::Declare(OptionSet& set) {
-  set.Add("resolution_deg", &resolution_deg, "grid step per variable in degrees (p = 360 / step)",
-          1e-3, 360.0);
-  set.Add("max_strings", &max_strings, "refuse grids of more strings than this (n! p^n)", 1.0);
-  set.Add("order", &order, "fixed target order, e.g. 2,0,1 (empty: all n! orders)");
-}
-
-bool GridOptions::IsValid(std::string* error) const {
-  if (!(resolution_deg > 0.0)) {
-    *error = "resolution_deg must be positive";
-    return false;
-  }
-  return true;
-}
-
 namespace {
 
-dubins::SearchReport RunMethod(const GridOptions& o, dubins::Evaluator& eval, uint64_t) {
-  dubins::GridSearch(eval, std::max(1, static_cast<int>(std::lround(360.0 / o.resolution_deg))));
-  return {};
-}
-using dubins::RunMethod;
+class LinkageParameterization : public search::Parameterization {
+ public:
+  explicit LinkageParameterization(LinkageProblem problem) : problem_(std::move(problem)) {}
 
-}  // namespace
-
-template <class SearchOptionsT>
-PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
-                                                  const PlanOptions& options, Budget& budget) const {
-  const LinkageProblem problem = options_.Problem(scenario);
-  const int n = problem.size();
-  const dubins::OrderSequence orders(options_.order, n);
-  if constexpr (std::is_same_v<SearchOptionsT, GridOptions>) {
-    const double p = std::max(1.0, std::round(360.0 / options_.resolution_deg));
-    const double strings = orders.size() * std::pow(p, problem.dim());
-    if (!std::isfinite(options.time_limit_s))
-      dubins::CheckGridStrings(this->name(), strings, options_.max_strings);
+  int targets() const override { return problem_.size(); }
+  int dim() const override { return problem_.dim(); }
+  std::string variables() const override { return problem_.free_offset ? "phi1_theta" : "phi1"; }
+  search::Objective For(const std::vector<int>& order) const override {
+    // The objective holds its own copy of the problem: it may outlive this object.
+    return {[p = problem_, order](const std::vector<double>& x) {
+      return LinkageStringLength(p, order, x);
+    }, {}};
   }
-  dubins::Parameterization param;
-  param.dim = problem.dim();
-  param.variables = problem.free_offset ? "phi1_theta" : "phi1";
-  param.objective = [&](const std::vector<int>& order) { return LinkageObjective(problem, order); };
-  param.path = [&](const std::vector<int>& order, const std::vector<double>& phi) {
-    return BuildLinkageString(problem, order, phi).ToPath(problem.start, problem.turn_radius);
-  };
-  param.describe = [&](const std::vector<int>& order, const std::vector<double>& phi) {
-    const LinkageString s = BuildLinkageString(problem, order, phi);
+  Path PathAt(const std::vector<int>& order, const std::vector<double>& x) const override {
+    return BuildLinkageString(problem_, order, x).ToPath(problem_.start, problem_.turn_radius);
+  }
+  nlohmann::json Describe(const std::vector<int>& order, const std::vector<double>& x) const override {
+    const LinkageString s = BuildLinkageString(problem_, order, x);
     nlohmann::json segs = nlohmann::json::array();
     for (const auto& seg : s.segments)
       segs.push_back({{"second_turn", seg.second_turn > 0 ? "R" : "L"},
@@ -93,16 +68,17 @@ PlanResult LinkagePlanner<SearchOptionsT>::DoPlan(const Scenario& scenario,
                       {"lengthened", seg.lengthened},
                       {"l", {seg.l1, seg.l2, seg.l3, seg.l4}}});
     return nlohmann::json{{"segments", segs}};
-  };
-  const SearchOptionsT& search = options_;
-  return dubins::SearchOrders(
-      param, orders, [&](dubins::Evaluator& eval) { return RunMethod(search, eval, options.seed); },
-      options, budget, problem.start, problem.turn_radius);
-}
+  }
 
-template class LinkagePlanner<GridOptions>;
-template class LinkagePlanner<dubins::BracketPlannerOptions>;
-template class LinkagePlanner<dubins::NloptPlannerOptions>;
-template class LinkagePlanner<dubins::IpoptPlannerOptions>;
+ private:
+  LinkageProblem problem_;
+};
+
+}  // namespace
+
+std::unique_ptr<search::Parameterization> Linkage::Make(const Options& options,
+                                                        const Scenario& scenario) {
+  return std::make_unique<LinkageParameterization>(options.Problem(scenario));
+}
 
 }  // namespace sensepath::linkage

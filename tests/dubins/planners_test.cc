@@ -9,7 +9,9 @@
 #include "sensepath/core/error.h"
 #include "sensepath/dubins/planners.h"
 #include "sensepath/dubins/register.h"
-#include "sensepath/dubins/search.h"
+#include "sensepath/dubins/dubins_string.h"
+#include "sensepath/dubins/headings.h"
+#include "sensepath/search/landscape.h"
 #include "support/scenarios.h"
 
 namespace sensepath::dubins {
@@ -203,45 +205,25 @@ TEST(DubinsPlanners, TraceRecordsEveryEvaluatedPoint) {
 
 TEST(DubinsLandscape, OneAndTwoDimensionalGrids) {
   const auto s = testing::ThesisScenarios(3, 1, 4)[0];
+  using search::EvaluateLandscape;
+  using search::Landscape;
   const StringProblem problem = StringProblem::From(s);
-  const Objective f = HeadingObjective(problem, {0, 1, 2}, false);
+  const search::Objective f = Headings::Make({}, s)->For({0, 1, 2});
+  auto length = [&](double a, double b) { return StringLength(problem, {0, 1, 2}, {a, b}); };
   const Landscape one = EvaluateLandscape(f, {0.0, 1.0}, 0, 90, -1, 0, 0.0, kTwoPi);
   ASSERT_EQ(one.values.size(), 90u);
-  EXPECT_NEAR(one.value(10), f({one.axis0[10], 1.0}), 1e-12);
+  EXPECT_NEAR(one.value(10), length(one.axis0[10], 1.0), 1e-12);
   const Landscape two = EvaluateLandscape(f, {0.0, 0.0}, 0, 30, 1, 20, 0.0, kTwoPi);
   ASSERT_EQ(two.values.size(), 600u);
-  EXPECT_NEAR(two.value(7, 11), f({two.axis0[7], two.axis1[11]}), 1e-12);
+  EXPECT_NEAR(two.value(7, 11), length(two.axis0[7], two.axis1[11]), 1e-12);
   // The reduced objective (Fig. 2.6) is one-dimensional.
-  const Objective g = HeadingObjective(problem, {0, 1, 2}, true);
+  const search::Objective g = FirstHeading::Make({}, s)->For({0, 1, 2});
   const Landscape red = EvaluateLandscape(g, {0.0}, 0, 360, -1, 0, 0.0, kTwoPi);
-  double grid_min = 1e300;
-  for (double v : red.values) grid_min = std::min(grid_min, v);
-  EXPECT_GT(grid_min, 0.0);
+  // No string is shorter than the polyline from the start through the targets in its order.
+  const double polyline = (s.targets[0] - s.start.position()).norm() +
+                          (s.targets[1] - s.targets[0]).norm() + (s.targets[2] - s.targets[1]).norm();
+  for (double v : red.values) EXPECT_GE(v, polyline * (1.0 - 1e-12));
   EXPECT_THROW(EvaluateLandscape(f, {0.0, 0.0}, 0, 10, 0, 10, 0.0, 1.0), InputError);
-}
-
-TEST(Search, EveryMethodFindsTheMinimumOfASmoothFunction) {
-  const Objective bowl = [](const std::vector<double>& x) {
-    return (x[0] - 1.0) * (x[0] - 1.0) + 2.0 * (x[1] - 4.0) * (x[1] - 4.0) + 3.0;
-  };
-  const SearchBounds b = SearchBounds::Headings(2);
-  auto check = [&](const char* what, auto&& run) {
-    Evaluator e(bowl, b);
-    run(e);
-    EXPECT_NEAR(e.best_x()[0], 1.0, 1e-3) << what;
-    EXPECT_NEAR(e.best_x()[1], 4.0, 1e-3) << what;
-    EXPECT_NEAR(e.best_f(), 3.0, 1e-6) << what;
-  };
-  check("bracket", [](Evaluator& e) { BracketSearch(e, {}); });
-  check("boundary", [](Evaluator& e) { BracketBoundarySearch(e, {}); });
-  check("parabola", [](Evaluator& e) { ParabolaSearch(e, {}); });
-  check("nlopt", [](Evaluator& e) { NloptSearch(e, {}); });
-  check("ipopt", [](Evaluator& e) { IpoptSearch(e, {}, {2.0, 2.0}); });
-  // The evaluation budget stops a search and says so.
-  Evaluator capped(bowl, b, 50);
-  BracketSearch(capped, {});
-  EXPECT_EQ(capped.evaluations(), 50);
-  EXPECT_EQ(capped.status(), PlanStatus::kEvaluationLimit);
 }
 
 }  // namespace

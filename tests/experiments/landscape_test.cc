@@ -15,7 +15,7 @@ namespace {
 TEST(Roughness, KnownLandscapes) {
   // A smooth sine of amplitude 1 Rt: total variation 4 Rt over a period, no jump; adding a step
   // of 3 Rt gives exactly one jump of 3 Rt.
-  dubins::Landscape l;
+  search::Landscape l;
   for (int i = 0; i < 720; ++i) l.axis0.push_back(kTwoPi * i / 720);
   for (double x : l.axis0) l.values.push_back(1700.0 * std::sin(x));
   const Roughness smooth = MeasureRoughness(l, 1700.0);
@@ -48,7 +48,7 @@ TEST(Landscape, LinkageGridMatchesTheObjective) {
   // A free offset adds one variable per segment; sweep the offset angle of segment two.
   EXPECT_EQ(LandscapeDimension(s, "linkage", {{"offset", "free"}}), 4);
   LandscapeRequest rf = r;
-  rf.linkage = {{"offset", "free"}};
+  rf.options = {{"offset", "free"}};
   rf.dim0 = 3;
   rf.dim1 = -1;
   rf.base = {l.axis0[3], l.axis1[7], 0.5 * kPi, 0.0};
@@ -64,6 +64,15 @@ TEST(Landscape, LinkageGridMatchesTheObjective) {
   EXPECT_THROW(ComputeLandscape(s, r), InputError);
   r.param = "bogus";
   EXPECT_THROW(ComputeLandscape(s, r), InputError);
+  // A grid that cannot finish is refused before any work: 1e10 points.
+  r.param = "linkage";
+  r.points = 100000;
+  try {
+    ComputeLandscape(s, r);
+    ADD_FAILURE() << "a 1e10-point landscape was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Landscape, CloseTargetsAreMoreRuggedThanFarOnes) {

@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "sensepath/core/error.h"
 #include "sensepath/core/options.h"
-#include "sensepath/dubins/dubins_string.h"
+#include "sensepath/search/orders.h"
 #include "sensepath/experiments/builtin.h"
 #include "sensepath/experiments/landscape.h"
 #include "sensepath/experiments/svg.h"
@@ -57,14 +57,14 @@ Command AddLandscapeCommand(CLI::App& parent) {
             experiments::LandscapeRequest r;
             r.param = a->param;
             r.points = a->points;
-            r.linkage = ParseKeyValues(a->opts);
-            if (!a->order.empty()) r.order = dubins::ParseOrder(a->order, scenario.targets.size());
+            r.options = ParseKeyValues(a->opts);
+            if (!a->order.empty()) r.order = search::ParseOrder(a->order, scenario.targets.size());
             const auto dims = ParseNumbers(a->dims, "--dims");
             if (dims.empty() || dims.size() > 2) throw InputError("--dims takes one or two variables");
             r.dim0 = static_cast<int>(dims[0]);
             r.dim1 = dims.size() == 2 ? static_cast<int>(dims[1]) : -1;
             if (!a->base.empty()) r.base = ParseNumbers(a->base, "--base");
-            const dubins::Landscape l = experiments::ComputeLandscape(scenario, r);
+            const search::Landscape l = experiments::ComputeLandscape(scenario, r);
             if (a->out.empty()) std::cout << experiments::LandscapeCsv(l);
             else experiments::WriteTextFile(a->out, experiments::LandscapeCsv(l));
             const auto rough = experiments::MeasureRoughness(l, scenario.vehicle.turn_radius);
@@ -76,7 +76,7 @@ Command AddLandscapeCommand(CLI::App& parent) {
               if (a->trace_out.empty()) throw InputError("--trace-planner needs --trace-out");
               KeyValues kv;
               if (!a->order.empty()) kv["order"] = a->order;
-              for (const auto& [k, v] : r.linkage) kv[k] = v;
+              for (const auto& [k, v] : r.options) kv[k] = v;
               PlanOptions o;
               o.record_trace = true;
               const PlanResult res = experiments::BuiltinRegistry().Create(a->trace_planner, kv)->Plan(scenario, o);

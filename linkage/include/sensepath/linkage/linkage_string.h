@@ -2,7 +2,7 @@
 // Linkage strings (thesis §2.3): one linkage segment per target in a chosen order, each starting
 // at the pose Ps where the previous one sensed its target. The free variables are the phi1 of
 // every segment, so n targets give n variables in [0, 2 pi), searched by the same methods as the
-// heading parameterization (dubins/search.h).
+// heading parameterization (search/, linkage/planners.h).
 
 #include <Eigen/Core>
 #include <functional>
@@ -64,8 +64,5 @@ LinkageString BuildLinkageString(const LinkageProblem& problem, const std::vecto
 double LinkageStringLength(const LinkageProblem& problem, const std::vector<int>& order,
                            const std::vector<double>& x);
 
-/// f(x) = string length for one order, for the search methods and landscapes.
-std::function<double(const std::vector<double>&)> LinkageObjective(LinkageProblem problem,
-                                                                   std::vector<int> order);
 
 }  // namespace sensepath::linkage

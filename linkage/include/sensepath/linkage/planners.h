@@ -1,8 +1,8 @@
 #pragma once
-// The linkage planners (thesis §2.3): linkage strings through the targets, the free variables
-// the first-turn angle phi1 of every segment. They reuse dubins/'s search methods and order loop
-// (dubins::SearchOrders) through the linkage parameterization, with the same options vocabulary
-// as their dubins twins plus the linkage's own geometry options.
+// The linkage parameterization of constrained-end strings (thesis §2.3) for the search layer:
+// the free variables are the first-turn angle phi1 of every segment (and, with offset=free,
+// one more angle per segment placing the sensor offset). Every linkage planner is
+// search::SearchPlanner<method, Linkage> (register.cc):
 //
 //   linkage-global   a grid of `resolution_deg` per variable, all orders: n! p^n strings
 //                    (n! p^2n with offset=free)
@@ -10,12 +10,13 @@
 //   linkage-nlopt    any NLopt algorithm by name, then a local polish (§2.2.4)
 //   linkage-ipopt    Ipopt with finite-difference gradients (§2.2.4)
 
+#include <memory>
 #include <string>
 
 #include "sensepath/core/options.h"
-#include "sensepath/core/planner.h"
-#include "sensepath/dubins/planners.h"
+#include "sensepath/core/scenario.h"
 #include "sensepath/linkage/linkage_string.h"
+#include "sensepath/search/parameterization.h"
 
 namespace sensepath::linkage {
 
@@ -29,45 +30,16 @@ struct GeometryOptions {
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;
-  /// The problem for `scenario`; throws InputError when the sensor point is outside the footprint.
+  /// The problem for `scenario`; throws InputError when the sensor point is outside the
+  /// footprint or the scenario's sensor is a disk (the sensor point lies on a polygon).
   LinkageProblem Problem(const Scenario& scenario) const;
 };
 
-/// The brute-force grid over every phi1 (the linkage twin of dubins-global, §2.2.1).
-struct GridOptions {
-  double resolution_deg = 10.0;  ///< p = 360 / resolution_deg values per variable
-  double max_strings = 2e7;      ///< refuse grids larger than this (n! p^n strings)
-  std::string order;             ///< "" = all n! orders
-
-  void Declare(OptionSet& set);
-  bool IsValid(std::string* error) const;
+/// The parameterization: phi1 (and theta) of every segment, over the linkage strings of §2.3.
+struct Linkage {
+  using Options = GeometryOptions;
+  static std::unique_ptr<search::Parameterization> Make(const Options& options,
+                                                        const Scenario& scenario);
 };
-
-template <class SearchOptionsT>
-struct PlannerOptions : SearchOptionsT, GeometryOptions {
-  void Declare(OptionSet& set) {
-    SearchOptionsT::Declare(set);
-    GeometryOptions::Declare(set);
-  }
-  bool IsValid(std::string* error) const {
-    return SearchOptionsT::IsValid(error) && GeometryOptions::IsValid(error);
-  }
-};
-
-template <class SearchOptionsT>
-class LinkagePlanner : public PlannerWithOptions<PlannerOptions<SearchOptionsT>> {
- public:
-  using PlannerWithOptions<PlannerOptions<SearchOptionsT>>::PlannerWithOptions;
-
- private:
-  using PlannerWithOptions<PlannerOptions<SearchOptionsT>>::options_;
-  PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
-                    Budget& budget) const override;
-};
-
-using LinkageGlobalPlanner = LinkagePlanner<GridOptions>;
-using LinkageBracketPlanner = LinkagePlanner<dubins::BracketPlannerOptions>;
-using LinkageNloptPlanner = LinkagePlanner<dubins::NloptPlannerOptions>;
-using LinkageIpoptPlanner = LinkagePlanner<dubins::IpoptPlannerOptions>;
 
 }  // namespace sensepath::linkage

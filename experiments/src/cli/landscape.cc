@@ -102,7 +102,7 @@ Command AddLandscapeCommand(CLI::App& parent) {
               const PlanResult res = experiments::BuiltinRegistry().Create(a->trace_planner, kv)->Plan(scenario, o);
               if (res.status == PlanStatus::kInvalidInput) throw InputError(res.message);
               const size_t dim = static_cast<size_t>(
-                  experiments::LandscapeDimension(scenario, a->param, r.linkage));
+                  experiments::LandscapeDimension(scenario, a->param, r.options));
               const size_t want = dim + 2;  // order index, the variables, length
               if (!res.trace.empty() && res.trace.front().size() != want)
                 throw InputError("--trace-planner: '" + a->trace_planner + "' evaluates " +

@@ -157,7 +157,7 @@ class Recorder : public benchmark::ConsoleReporter {
   std::map<std::string, double> times;
 };
 
-void PlannerTable(int count) {
+void PlannerTable(int count, const std::string& only) {
   sensepath::PlannerRegistry registry;
   sensepath::dubins::RegisterDubinsPlanners(registry);
   sensepath::linkage::RegisterLinkagePlanners(registry);
@@ -177,7 +177,13 @@ void PlannerTable(int count) {
   for (const auto& e : registry.entries()) rows.push_back({e.name, {}});
   rows.push_back({"linkage-nlopt", {{"offset", "free"}}});
   rows.push_back({"linkage-nlopt", {{"offset", "free"}, {"max_evaluations", "20000"}}});
+  // A gradient algorithm with the exact gradient of the string length, multi-started from the
+  // coarse grid as Ipopt is.
+  rows.push_back({"dubins-nlopt", {{"algorithm", "LD_SLSQP"}}});
   for (const auto& [name, opts] : rows) {
+    // --table_planners=a,b keeps those rows (dubins-global, the reference, always).
+    if (!only.empty() && name != "dubins-global" && ("," + only + ",").find("," + name + ",") == std::string::npos)
+      continue;
     const auto planner = registry.Create(name, opts);
     double len = 0, ratio = 0, evals = 0, wall = 0;
     int le = 0, usable = 0;
@@ -202,8 +208,13 @@ void PlannerTable(int count) {
 
 int main(int argc, char** argv) {
   int table = 200;
+  std::string only;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]).rfind("--table_planners=", 0) == 0) {
+      only = argv[i] + 17;
+      continue;
+    }
     if (std::string(argv[i]).rfind("--table_scenarios=", 0) == 0) {
       table = std::stoi(argv[i] + 18);
       continue;
@@ -224,6 +235,6 @@ int main(int argc, char** argv) {
                   t.at(ours) * 1e6 / kPairs, t.at("BM_OmplDistance") * 1e6 / kPairs,
                   t.at("BM_OmplDistance") / t.at(ours));
   std::printf("\n");
-  if (table > 0) PlannerTable(table);
+  if (table > 0) PlannerTable(table, only);
   return 0;
 }

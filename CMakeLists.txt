@@ -43,9 +43,10 @@ find_package(Threads REQUIRED)
 
 include(cmake/SensepathHelpers.cmake)
 
-# Dependency arrows point one way (DESIGN.md): experiments -> {dubins, linkage, discrete, touring} -> core
-# (touring and linkage also use dubins).
+# Dependency arrows point one way: experiments -> {dubins, linkage, discrete, touring, bounds}
+# -> core; {dubins, linkage} -> search -> core; {linkage, touring, bounds} -> dubins.
 add_subdirectory(core)
+add_subdirectory(search)
 add_subdirectory(dubins)
 add_subdirectory(bounds)
 add_subdirectory(linkage)

@@ -8,7 +8,7 @@
 #include "bindings.h"
 #include "convert.h"
 #include "sensepath/core/error.h"
-#include "sensepath/dubins/dubins_string.h"
+#include "sensepath/search/orders.h"
 #include "sensepath/experiments/landscape.h"
 #include "sensepath/experiments/runner.h"
 
@@ -21,7 +21,7 @@ using namespace pybind11::literals;
 struct LandscapeResult {
   std::string param;
   double turn_radius = 0.0;
-  dubins::Landscape grid;
+  search::Landscape grid;
 
   bool two_d() const { return grid.dim1 >= 0; }
   std::vector<py::ssize_t> shape() const {
@@ -133,7 +133,7 @@ this object, which also exposes values through the buffer protocol: numpy.asarra
           experiments::LandscapeRequest r;
           r.param = param;
           r.points = points;
-          r.linkage = ToKeyValues(linkage);
+          r.options = ToKeyValues(linkage);
           const std::vector<int> d = Ints(dims, "dims");
           if (d.empty() || d.size() > 2) throw InputError("dims takes one or two variables");
           r.dim0 = d[0];
@@ -141,7 +141,7 @@ this object, which also exposes values through the buffer protocol: numpy.asarra
           if (!order.is_none()) {
             std::string text;
             for (int t : Ints(order, "order")) text += (text.empty() ? "" : ",") + std::to_string(t);
-            r.order = dubins::ParseOrder(text, static_cast<int>(scenario.targets.size()));
+            r.order = search::ParseOrder(text, static_cast<int>(scenario.targets.size()));
           }
           if (!base.is_none()) r.base = base.cast<std::vector<double>>();
           LandscapeResult out{param, scenario.vehicle.turn_radius, {}};

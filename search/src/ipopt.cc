@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/search/grid.h"
@@ -110,6 +111,11 @@ SearchReport Ipopt::Run(const Options& o, Evaluator& eval, uint64_t) {
 SearchReport IpoptFrom(const Ipopt::Options& o, Evaluator& eval, const std::vector<double>& start) {
   SearchReport report;
   if (eval.dim() == 0) return GridSearch(eval, 1);
+  // Debian's Ipopt solves its linear systems with the sequential MUMPS, whose Fortran state is
+  // global: two solves at once in one process crash (parallel runs of an experiment, Python
+  // threads). Ipopt solves are therefore taken one at a time; everything else runs in parallel.
+  static std::mutex ipopt_mutex;
+  const std::lock_guard<std::mutex> lock(ipopt_mutex);
   ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner

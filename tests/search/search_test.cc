@@ -4,6 +4,8 @@
 // template (every method) and through a landscape.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <cmath>
 #include <set>
 
@@ -105,6 +107,24 @@ TEST(SearchMethods, TheExactGradientSavesEvaluations) {
   Ipopt::Run({}, exact, 1);
   EXPECT_NEAR(exact.best_f(), 3.0, 1e-9);
   EXPECT_LT(exact.evaluations(), fd.evaluations());
+}
+
+// Experiments and Python threads run plans in parallel in one process; Debian's Ipopt (with the
+// sequential MUMPS) crashes when two solves overlap, so this fails by crashing if the method
+// lets them.
+TEST(SearchMethods, IpoptSolvesFromSeveralThreadsAtOnce) {
+  std::vector<double> best(4, 0.0);
+  std::vector<std::thread> threads;
+  for (size_t k = 0; k < best.size(); ++k)
+    threads.emplace_back([&best, k] {
+      for (int repeat = 0; repeat < 5; ++repeat) {
+        Evaluator e(PeriodicBowl(1.0 + 0.1 * k, 2.0, false), SearchBounds::Angles(2));
+        Ipopt::Run({}, e, 1);
+        best[k] = e.best_f();
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (double f : best) EXPECT_NEAR(f, 3.0, 1e-6);
 }
 
 TEST(SearchMethods, ClampedBoundsHoldTheMinimumOnTheBound) {

@@ -46,7 +46,7 @@ TEST_F(DtspnBenchCli, ATourBelowTheLowerBoundIsABug) {
 }
 
 TEST_F(DtspnBenchCli, RefusesBadInputWithOneLine) {
-  ExpectOneLineError("dtspn-bench --instances no-such-dir", "cannot open reference file");
+  ExpectOneLineError("dtspn-bench --instances no-such-dir", "--reference: cannot read");
   Write("bad.csv", "name,n,turn_radius\nx,6,1\n");
   ExpectOneLineError("dtspn-bench --instances . --reference bad.csv", "no column 'lower_bound'");
   Write("missing.csv", "name,n,turn_radius,lower_bound,upper_bound,time_s\nnope,6,1,1,2,3\n");

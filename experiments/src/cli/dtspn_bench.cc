@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -16,6 +15,7 @@
 #include "sensepath/core/error.h"
 #include "sensepath/core/verify.h"
 #include "sensepath/experiments/builtin.h"
+#include "sensepath/experiments/text_io.h"
 
 namespace sensepath::cli {
 
@@ -30,8 +30,7 @@ struct Reference {
 // reference.csv: a header naming at least name, n, turn_radius, lower_bound, upper_bound and
 // time_s, then one row per instance.
 std::vector<Reference> ReadReference(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open reference file '" + path + "'");
+  std::istringstream in(experiments::ReadTextFile(path, "--reference"));
   auto split = [](const std::string& line) {
     std::vector<std::string> out;
     std::stringstream ss(line);

@@ -30,8 +30,8 @@ def main():
     parser.add_argument("--planners", default=",".join(OPTIMIZERS),
                         help="comma-separated planners to compare")
     parser.add_argument("--jobs", type=int, default=1,
-                        help="runs in parallel (1: two Ipopt runs at once in one process crash in "
-                             "Ipopt's linear solver, MUMPS)")
+                        help="runs in parallel (Ipopt's own solves take turns: its linear solver, "
+                             "the sequential MUMPS, cannot run two at once)")
     args = parser.parse_args()
 
     config = {

@@ -103,6 +103,7 @@ sensepath_add_test(touring_test
 # The Python module's tests (pytest), run with the interpreter the module is built for, one ctest
 # test per file. Bytecode, pytest's temporary folders and matplotlib's cache stay in the build tree.
 if(TARGET sensepath_python)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/python/pytest)
   foreach(suite scenario plan studies examples)
     add_test(NAME Python.${suite}
       COMMAND ${SENSEPATH_PYTHON} -m pytest -q -p no:cacheprovider

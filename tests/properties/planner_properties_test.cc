@@ -8,12 +8,14 @@
 //     invalid_input, and every path it returns passes VerifyPlan and the independent re-fly;
 //     `ok` always comes with such a path, and any other status says why in its message;
 //   - the same scenario scaled (1/1700 .. 1e4), moved, rotated or mirrored gives the same status
-//     and the same length in turn radii.
+//     and the same length in turn radii (exactly for the searchers that work in the start pose's
+//     frame; see Expected() for the others).
 // SENSEPATH_PROPERTY_SCENARIOS (per planner; default 12) and SENSEPATH_PROPERTY_INVARIANCE
 // (3-target scenarios per planner for the similarity checks; default 1) set the sizes: `make
 // test` runs the defaults, the `property` label (`make property`) 500 and 10 per planner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -35,8 +37,9 @@ int EnvCount(const char* name, int fallback) {
 }
 
 std::vector<std::string> PlannerNames() {
+  const PlannerRegistry registry = experiments::BuiltinRegistry();
   std::vector<std::string> names;
-  for (const auto& e : experiments::BuiltinRegistry().entries()) names.push_back(e.name);
+  for (const auto& e : registry.entries()) names.push_back(e.name);
   return names;
 }
 
@@ -143,6 +146,29 @@ TEST_P(PlannerProperties, RefusesOrVerifiesWithinItsTimeLimit) {
   }
 }
 
+// How closely a planner keeps the same problem in another unit or frame.
+//   - The tree searchers and `optimal` search in the start pose's frame with the turn radius as
+//     unit: the same status and length to 1e-6 under every transform.
+//   - The constrained-end planners and `touring` grid or sample headings in the world frame, so a
+//     rotation or a mirror moves their grid against the problem: within 5 %, status not
+//     compared. Under scaling and translation only rounding changes: 1e-4 (their convergence
+//     tolerances) and the same status, except Ipopt, whose iterations carry rounding into
+//     another local minimum (2 %, status not compared).
+struct Invariance {
+  double tolerance;
+  bool same_status;
+};
+Invariance Expected(const std::string& planner, bool rotation_or_mirror) {
+  static const std::vector<std::string> frame_free = {"potential-single", "potential-multi",
+                                                      "branch-single",    "branch-multi",
+                                                      "lrta",             "nilrta",
+                                                      "optimal"};
+  if (std::find(frame_free.begin(), frame_free.end(), planner) != frame_free.end()) return {1e-6, true};
+  if (rotation_or_mirror) return {5e-2, false};
+  if (planner.size() > 6 && planner.compare(planner.size() - 6, 6, "-ipopt") == 0) return {2e-2, false};
+  return {1e-4, true};
+}
+
 TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
   const auto registry = experiments::BuiltinRegistry();
   const auto planner = registry.Create(GetParam());
@@ -156,23 +182,25 @@ TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
     struct Variant {
       std::string what;
       Scenario scenario;
+      bool rotation_or_mirror;
     };
     const std::vector<Variant> variants = {
-        {"scaled by 1/1700", Scaled(s, 1.0 / 1700.0)},
-        {"scaled by 1/17", Scaled(s, 1.0 / 17.0)},
-        {"scaled by 17", Scaled(s, 17.0)},
-        {"scaled by 1e4", Scaled(s, 1e4)},
-        {"moved by (2.3, -1.7) Rt", Moved(s, 0.0, 0.0, 0.0, 2.3 * rt, -1.7 * rt)},
-        {"rotated by 1.1 rad about the start", Moved(s, 1.1, s.start.x, s.start.y, 0.0, 0.0)},
-        {"mirrored", Mirrored(s)},
+        {"scaled by 1/1700", Scaled(s, 1.0 / 1700.0), false},
+        {"scaled by 1/17", Scaled(s, 1.0 / 17.0), false},
+        {"scaled by 17", Scaled(s, 17.0), false},
+        {"scaled by 1e4", Scaled(s, 1e4), false},
+        {"moved by (2.3, -1.7) Rt", Moved(s, 0.0, 0.0, 0.0, 2.3 * rt, -1.7 * rt), false},
+        {"rotated by 1.1 rad about the start", Moved(s, 1.1, s.start.x, s.start.y, 0.0, 0.0), true},
+        {"mirrored", Mirrored(s), true},
     };
     for (const Variant& v : variants) {
       const PlanResult r = planner->Plan(v.scenario, options);
       const std::string what = GetParam() + " on " + s.id + " " + v.what;
       if (r.status == PlanStatus::kTimeLimit) continue;
-      EXPECT_EQ(r.status, base.status) << what << ": " << r.message;
+      const Invariance expected = Expected(GetParam(), v.rotation_or_mirror);
+      if (expected.same_status) EXPECT_EQ(r.status, base.status) << what << ": " << r.message;
       EXPECT_NEAR(r.length / r.turn_radius, base.length / base.turn_radius,
-                  1e-6 * base.length / base.turn_radius)
+                  expected.tolerance * base.length / base.turn_radius)
           << what;
     }
   }

@@ -51,7 +51,7 @@ def test_landscape_is_the_cli_grid(cli, tmp_path):
 
 
 def test_landscape_errors_are_the_library_messages():
-    with pytest.raises(ValueError, match="--param must be dubins, dubins-reduced or linkage"):
+    with pytest.raises(ValueError, match=r"unknown parameterization .headings. \(known: dubins, dubins-reduced, linkage\)"):
         sensepath.landscape(two_targets(), "headings")
     with pytest.raises(ValueError, match="dims takes one or two variables"):
         sensepath.landscape(two_targets(), dims=[0, 1, 2])

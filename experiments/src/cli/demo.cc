@@ -34,7 +34,7 @@ Command AddDemoCommand(CLI::App& parent) {
                       << ", " << scenario.start.heading << " rad), " << scenario.targets.size()
                       << " targets, Rt = " << rt << " ft, footprint 820 x 2000 ft, step "
                       << std::setprecision(4) << options.step_rad << " rad\n\n";
-            std::cout << std::left << std::setw(26) << "planner" << std::setw(14) << "status"
+            std::cout << std::left << std::setw(26) << "planner" << std::setw(18) << "status"
                       << std::right << std::setw(12) << "length ft" << std::setw(11) << "length Rt"
                       << "  " << std::left << std::setw(10) << "order" << std::right
                       << std::setw(12) << "wall s" << "\n";
@@ -44,7 +44,7 @@ Command AddDemoCommand(CLI::App& parent) {
               const PlanResult r = registry.Create(e.name)->Plan(scenario, options);
               std::ostringstream order;
               for (size_t i = 0; i < r.order.size(); ++i) order << (i ? "," : "") << r.order[i];
-              std::cout << std::left << std::setw(26) << e.name << std::setw(14) << ToString(r.status)
+              std::cout << std::left << std::setw(26) << e.name << std::setw(18) << ToString(r.status)
                         << std::right << std::fixed << std::setprecision(1) << std::setw(12)
                         << r.length << std::setprecision(3) << std::setw(11) << r.length / rt
                         << "  " << std::left << std::setw(10) << order.str() << std::right

@@ -13,54 +13,19 @@
 #include "sensepath/discrete/register.h"
 #include "sensepath/experiments/builtin.h"
 #include "support/scenarios.h"
+#include "support/transforms.h"
 
 namespace sensepath::discrete {
 namespace {
+
+using sensepath::testing::Mirrored;
+using sensepath::testing::Moved;
+using sensepath::testing::Scaled;
 
 PlannerRegistry Registry() {
   PlannerRegistry r;
   RegisterDiscretePlanners(r);
   return r;
-}
-
-Footprint ScaledSensor(const Footprint& f, double k, bool mirror) {
-  if (f.is_disk()) return Footprint::Disk(f.radius() * k);
-  if (f.is_rectangle()) return Footprint::Rectangle(f.along_track() * k, f.cross_track() * k);
-  std::vector<Eigen::Vector2d> v;
-  for (const auto& p : f.vertices()) v.push_back({k * p.x(), (mirror ? -k : k) * p.y()});
-  return Footprint::Polygon(v);
-}
-
-Scenario Scaled(const Scenario& s, double k) {
-  Scenario t = s;
-  t.start.x *= k;
-  t.start.y *= k;
-  t.vehicle.turn_radius *= k;
-  t.vehicle.speed *= k;
-  for (auto& p : t.targets) p *= k;
-  t.sensor = ScaledSensor(s.sensor, k, false);
-  return t;
-}
-
-// Rotation by `angle` about (cx, cy), then a shift by (dx, dy).
-Scenario Moved(const Scenario& s, double angle, double cx, double cy, double dx, double dy) {
-  const double c = std::cos(angle), sn = std::sin(angle);
-  auto map = [&](double x, double y) {
-    return Eigen::Vector2d(cx + c * (x - cx) - sn * (y - cy) + dx, cy + sn * (x - cx) + c * (y - cy) + dy);
-  };
-  Scenario t = s;
-  const Eigen::Vector2d p = map(s.start.x, s.start.y);
-  t.start = {p.x(), p.y(), s.start.heading + angle};
-  for (auto& q : t.targets) q = map(q.x(), q.y());
-  return t;
-}
-
-Scenario Mirrored(const Scenario& s) {
-  Scenario t = s;
-  t.start = {s.start.x, -s.start.y, -s.start.heading};
-  for (auto& q : t.targets) q.y() = -q.y();
-  t.sensor = ScaledSensor(s.sensor, 1.0, true);
-  return t;
 }
 
 double LengthRt(const PlanResult& r) { return r.length / r.turn_radius; }

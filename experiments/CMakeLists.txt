@@ -15,7 +15,7 @@ sensepath_add_library(experiments
   SOURCES src/builtin.cc src/svg.cc src/generate.cc src/config.cc src/results_db.cc
           src/runner.cc src/stats.cc src/report.cc src/landscape.cc src/text_io.cc src/dubins_csv.cc
   PUBLIC_DEPS sensepath::core sensepath::discrete sensepath::dubins sensepath::linkage
-              sensepath::touring
+              sensepath::touring sensepath::bounds
   PRIVATE_DEPS SQLite::SQLite3 Ceres::ceres yaml-cpp Threads::Threads)
 target_include_directories(sensepath_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(sensepath_experiments sensepath_version)

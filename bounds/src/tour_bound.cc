@@ -31,6 +31,12 @@ void TourBoundOptions::Declare(OptionSet& set) {
 
 bool TourBoundOptions::IsValid(std::string* error) const { return edge.IsValid(error); }
 
+double RelativeGap(double upper, double lower) {
+  if (!std::isfinite(upper)) return std::nan("");
+  if (lower > 0.0) return upper / lower - 1.0;
+  return upper == 0.0 ? 0.0 : std::nan("");
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

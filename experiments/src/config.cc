@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sensepath/core/error.h"
+#include "sensepath/core/planner.h"
 #include "sensepath/experiments/generate.h"
 #include "sensepath/experiments/text_io.h"
 
@@ -195,6 +196,28 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
   return out;
 }
 
+// `bound: {time_limit_s, <TourBoundOptions keys>}`; `{}` asks for the defaults.
+BoundSpec ReadBound(const json& j) {
+  if (!j.is_object()) throw InputError("bound: expected a mapping (time_limit_s and bound options)");
+  BoundSpec b;
+  b.enabled = true;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "time_limit_s") {
+      b.time_limit_s = Number(value, "bound.time_limit_s");
+      if (b.time_limit_s < 0) throw InputError("bound.time_limit_s: must be non-negative (0 = none)");
+    } else {
+      b.options[key] = OptionValue(value, "bound." + key);
+    }
+  }
+  OptionSet set;
+  b.tour.Declare(set);
+  set.Apply(b.options, "bound");  // names the key, and the known ones (besides time_limit_s)
+  if (const std::string error = OptionsError(b.tour); !error.empty())
+    throw InputError("bound: " + error);
+  b.all_options = set.ToJson().dump();
+  return b;
+}
+
 }  // namespace
 
 nlohmann::json ReadYamlOrJson(const std::string& path) {
@@ -220,7 +243,7 @@ nlohmann::json ParseYamlOrJson(const std::string& text, const std::string& path)
 ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_dir,
                                        const PlannerRegistry& registry) {
   CheckKeys(j, "", {"name", "description", "scenarios", "planners", "steps_rad", "steps_ft",
-                    "seeds", "time_limit_s", "node_limit", "memory_limit_mb"});
+                    "seeds", "time_limit_s", "node_limit", "memory_limit_mb", "bound"});
   ExperimentConfig c;
   if (j.contains("name")) {
     if (!j["name"].is_string()) throw InputError("name: expected a string");
@@ -334,6 +357,7 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
     c.memory_limit_mb = Number(j["memory_limit_mb"], "memory_limit_mb");
     if (c.memory_limit_mb < 0) throw InputError("memory_limit_mb: must be non-negative (0 = the default: 60 % of physical memory, shared among --jobs)");
   }
+  if (j.contains("bound")) c.bound = ReadBound(j["bound"]);
   return c;
 }
 

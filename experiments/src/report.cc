@@ -57,14 +57,15 @@ std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& forma
   std::ostringstream out;
   if (format == "csv") {
     Table t;
-    ForEachColumn(rows.empty() ? RunRow{} : rows.front(),
-                  [&](const char* name, const auto&) { t.header.push_back(name); });
+    ForEachReadColumn(rows.empty() ? RunRow{} : rows.front(),
+                      [&](const char* name, const auto&) { t.header.push_back(name); });
     for (const RunRow& r : rows) {
       t.rows.emplace_back();
-      ForEachColumn(r, [&](const char*, const auto& v) {
+      ForEachReadColumn(r, [&](const char*, const auto& v) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, std::string>) t.rows.back().push_back(v);
-        else if constexpr (std::is_floating_point_v<T>) t.rows.back().push_back(nlohmann::json(v).dump());
+        else if constexpr (std::is_floating_point_v<T>)  // NaN (no bound): an empty field
+          t.rows.back().push_back(std::isfinite(v) ? nlohmann::json(v).dump() : "");
         else t.rows.back().push_back(std::to_string(static_cast<int64_t>(v)));
       });
     }
@@ -72,7 +73,7 @@ std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& forma
   }
   for (const RunRow& r : rows) {
     nlohmann::json j = nlohmann::json::object();
-    ForEachColumn(r, [&](const char* name, const auto& v) {
+    ForEachReadColumn(r, [&](const char* name, const auto& v) {  // NaN is written as null
       using T = std::decay_t<decltype(v)>;
       if constexpr (std::is_same_v<T, bool>) j[name] = v ? 1 : 0;
       else j[name] = v;
@@ -120,14 +121,14 @@ std::string RenderTable(const Table& t, const std::string& format) {
 }
 
 void CheckMetric(const std::string& metric) {
-  static const char* kMetrics[] = {"length_rt",      "length",     "wall_s",
+  static const char* kMetrics[] = {"length_rt",      "length",         "wall_s",
                                    "time_to_best_s", "nodes_expanded", "peak_nodes",
-                                   "evaluations",    "iterations"};
+                                   "evaluations",    "iterations",     "gap"};
   for (const char* m : kMetrics)
     if (metric == m) return;
   throw InputError("--metric: unknown metric '" + metric +
                    "' (known: length_rt, length, wall_s, time_to_best_s, nodes_expanded, "
-                   "peak_nodes, evaluations, iterations)");
+                   "peak_nodes, evaluations, iterations, gap)");
 }
 
 double MetricValue(const RunRow& r, const std::string& metric) {
@@ -139,6 +140,7 @@ double MetricValue(const RunRow& r, const std::string& metric) {
   if (metric == "peak_nodes") return static_cast<double>(r.peak_nodes);
   if (metric == "evaluations") return static_cast<double>(r.evaluations);
   if (metric == "iterations") return static_cast<double>(r.iterations);
+  if (metric == "gap") return r.gap;
   CheckMetric(metric);
   return 0.0;
 }
@@ -162,7 +164,9 @@ std::vector<GroupStats> GroupSummaries(const std::vector<RunRow>& rows, const st
       ++g.unsensed;
       continue;
     }
-    values[k].push_back(MetricValue(r, metric));
+    const double v = MetricValue(r, metric);
+    if (std::isnan(v)) ++g.no_value;  // a gap with no bound of the scenario stored
+    else values[k].push_back(v);
   }
   std::vector<GroupStats> out;
   for (auto& [k, g] : groups) {
@@ -174,6 +178,17 @@ std::vector<GroupStats> GroupSummaries(const std::vector<RunRow>& rows, const st
 
 Table SummaryTable(const std::vector<GroupStats>& groups, const std::string& metric) {
   Table t;
+  if (metric == "gap") {  // an excess over a certified bound: its quantiles, and runs unbounded
+    t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed", "no_bound",
+                "mean_gap", "median_gap", "p95_gap", "max_gap"};
+    for (const GroupStats& g : groups)
+      t.rows.push_back({g.label, Fixed(g.step_rad, 3), std::to_string(g.targets),
+                        std::to_string(g.runs), std::to_string(g.not_ok),
+                        std::to_string(g.unsensed), std::to_string(g.no_value),
+                        Fmt(g.stats.mean), Fmt(g.stats.median), Fmt(g.stats.p95),
+                        Fmt(g.stats.max)});
+    return t;
+  }
   t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed",
               "mean_" + metric, "std", "bound_99.7", "min", "max"};
   for (const GroupStats& g : groups)
@@ -192,7 +207,7 @@ std::vector<PairedGroup> PairedSummaries(const std::vector<RunRow>& rows, const 
   std::map<Pair, double> va, vb;
   bool seen_a = false, seen_b = false;
   for (const RunRow& r : rows) {
-    if (!r.senses_all) continue;
+    if (!r.senses_all || std::isnan(MetricValue(r, metric))) continue;
     const Pair k{StepKey(r.step_rad), r.targets, r.scenario_hash, r.seed};
     if (r.label == a) va[k] = MetricValue(r, metric), seen_a = true;
     if (r.label == b) vb[k] = MetricValue(r, metric), seen_b = true;
@@ -246,7 +261,7 @@ Table PdfTable(const std::vector<RunRow>& rows, const std::string& label, const 
   std::vector<double> x;
   for (const RunRow& r : rows)
     if (r.label == label && r.senses_all && StepKey(r.step_rad) == StepKey(step) &&
-        r.targets == count)
+        r.targets == count && !std::isnan(MetricValue(r, metric)))
       x.push_back(MetricValue(r, metric));
   if (x.empty())
     throw InputError("--pdf: no usable runs of '" + label + "' at that step and target count");

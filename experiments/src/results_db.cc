@@ -10,6 +10,7 @@
 #include <map>
 #include <type_traits>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/error.h"
 #include "sensepath_version.h"
 
@@ -24,17 +25,42 @@ constexpr const char* SqlType() {
   else return "INTEGER";
 }
 
-// "CREATE TABLE runs (...)" from the one column list.
-std::string Schema() {
-  RunRow r;
-  std::string sql = "CREATE TABLE IF NOT EXISTS runs (";
+// The tables, each with its one column list (results_db.h).
+struct RunsTable {
+  using Row = RunRow;
+  static constexpr const char* kName = "runs";
+  static constexpr const char* kIndex = "CREATE INDEX IF NOT EXISTS runs_group ON runs(label, step_rad, targets);";
+  template <class R, class F>
+  static void Each(R& r, F&& f) { ForEachColumn(r, f); }
+};
+struct BoundsTable {
+  using Row = BoundRow;
+  static constexpr const char* kName = "bounds";
+  static constexpr const char* kIndex = "CREATE INDEX IF NOT EXISTS bounds_scenario ON bounds(scenario_hash);";
+  template <class R, class F>
+  static void Each(R& r, F&& f) { ForEachBoundColumn(r, f); }
+};
+struct ProgressTable {
+  using Row = ProgressRow;
+  static constexpr const char* kName = "progress";
+  static constexpr const char* kIndex = "CREATE INDEX IF NOT EXISTS progress_bound ON progress(bound_key);";
+  template <class R, class F>
+  static void Each(R& r, F&& f) { ForEachProgressColumn(r, f); }
+};
+
+// "CREATE TABLE t (...)" from the table's column list; the first column of runs and bounds is
+// their unique key (progress holds many points per bound).
+template <class T>
+std::string Schema(bool unique_first) {
+  typename T::Row r;
+  std::string sql = std::string("CREATE TABLE IF NOT EXISTS ") + T::kName + " (";
   bool first = true;
-  ForEachColumn(r, [&](const char* name, auto& field) {
+  T::Each(r, [&](const char* name, auto& field) {
     sql += std::string(first ? "" : ", ") + name + " " + SqlType<std::decay_t<decltype(field)>>();
-    if (first) sql += " NOT NULL UNIQUE";
+    if (first && unique_first) sql += " NOT NULL UNIQUE";
     first = false;
   });
-  return sql + "); CREATE INDEX IF NOT EXISTS runs_group ON runs(label, step_rad, targets);";
+  return sql + "); " + T::kIndex;
 }
 
 class Statement {
@@ -140,20 +166,12 @@ void ResultsDb::Check(Mode mode) {
   Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   Exec("BEGIN IMMEDIATE;");
   try {
-    Exec(Schema());
-    // A database written by an older sensepath lacks the newer columns: add them (empty), so
-    // old results stay usable and can be merged with new ones.
-    std::set<std::string> have;
-    {
-      Statement s(db_, "PRAGMA table_info(runs)", path_);
-      while (Step(db_, s.get(), path_)) have.insert(Text(s.get(), 1));
-    }
-    RunRow r;
-    ForEachColumn(r, [&](const char* name, auto& field) {
-      if (!have.count(name))
-        Exec(std::string("ALTER TABLE runs ADD COLUMN ") + name + " " +
-             SqlType<std::decay_t<decltype(field)>>());
-    });
+    // A database written by an older sensepath lacks the newer tables and columns: add them
+    // (empty), so old results stay usable and can be merged with new ones.
+    Exec(Schema<RunsTable>(true) + Schema<BoundsTable>(true) + Schema<ProgressTable>(false));
+    AddMissingColumns<RunsTable>();
+    AddMissingColumns<BoundsTable>();
+    AddMissingColumns<ProgressTable>();
     if (version < kResultsSchemaVersion)
       Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
     Exec("COMMIT;");
@@ -184,67 +202,180 @@ int64_t ResultsDb::Count() const {
   return Step(db_, s.get(), path_) ? sqlite3_column_int64(s.get(), 0) : 0;
 }
 
-bool ResultsDb::Insert(const RunRow& row) {
+namespace {
+
+// INSERT (OR IGNORE when the table has a unique key) of one row; true if a row was added.
+template <class T>
+bool InsertRow(sqlite3* db, const typename T::Row& row, const std::string& where) {
   std::string names, marks;
-  ForEachColumn(row, [&](const char* name, const auto&) {
+  T::Each(row, [&](const char* name, const auto&) {
     names += std::string(names.empty() ? "" : ", ") + name;
     marks += marks.empty() ? "?" : ",?";
   });
-  Statement s(db_, "INSERT OR IGNORE INTO runs (" + names + ") VALUES (" + marks + ")", path_);
+  Statement s(db, std::string("INSERT OR IGNORE INTO ") + T::kName + " (" + names + ") VALUES (" +
+                      marks + ")",
+              where);
   sqlite3_stmt* st = s.get();
   int i = 0;
-  ForEachColumn(row, [&](const char*, const auto& v) {
-    using T = std::decay_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, std::string>)
+  T::Each(row, [&](const char*, const auto& v) {
+    using V = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<V, std::string>)
       sqlite3_bind_text(st, ++i, v.c_str(), -1, SQLITE_TRANSIENT);
-    else if constexpr (std::is_floating_point_v<T>) sqlite3_bind_double(st, ++i, v);
+    else if constexpr (std::is_floating_point_v<V>) sqlite3_bind_double(st, ++i, v);
     else sqlite3_bind_int64(st, ++i, static_cast<int64_t>(v));
   });
-  // A single statement in autocommit mode is its own transaction.
-  Step(db_, st, path_);
-  return sqlite3_changes(db_) > 0;
+  Step(db, st, where);
+  return sqlite3_changes(db) > 0;
 }
 
-std::vector<RunRow> ResultsDb::Rows() const {
-  // Only the columns this file has (a database of an older sensepath opened read-only lacks
-  // the newer ones: they read as empty).
+// Every row of a table, only the columns this file has (a database of an older sensepath
+// opened read-only lacks the newer ones: they keep their defaults); none if the table is absent.
+template <class T>
+std::vector<typename T::Row> ReadRows(sqlite3* db, const std::string& where) {
   std::map<std::string, int> index;
   std::string names;
   {
-    Statement s(db_, "PRAGMA table_info(runs)", path_);
+    Statement s(db, std::string("PRAGMA table_info(") + T::kName + ")", where);
     std::set<std::string> have;
-    while (Step(db_, s.get(), path_)) have.insert(Text(s.get(), 1));
-    RunRow r;
-    ForEachColumn(r, [&](const char* name, const auto&) {
+    while (Step(db, s.get(), where)) have.insert(Text(s.get(), 1));
+    typename T::Row r;
+    T::Each(r, [&](const char* name, const auto&) {
       if (!have.count(name)) return;
       index[name] = static_cast<int>(index.size());
       names += std::string(names.empty() ? "" : ", ") + name;
     });
   }
-  Statement s(db_, "SELECT " + names + " FROM runs ORDER BY rowid", path_);
-  std::vector<RunRow> rows;
+  std::vector<typename T::Row> rows;
+  if (names.empty()) return rows;
+  Statement s(db, "SELECT " + names + " FROM " + T::kName + " ORDER BY rowid", where);
   sqlite3_stmt* st = s.get();
-  while (Step(db_, st, path_)) {
-    RunRow r;
-    ForEachColumn(r, [&](const char* name, auto& v) {
+  while (Step(db, st, where)) {
+    typename T::Row r;
+    T::Each(r, [&](const char* name, auto& v) {
       const auto it = index.find(name);
       if (it == index.end()) return;
-      using T = std::decay_t<decltype(v)>;
-      if constexpr (std::is_same_v<T, std::string>) v = Text(st, it->second);
-      else if constexpr (std::is_floating_point_v<T>) v = sqlite3_column_double(st, it->second);
-      else v = static_cast<T>(sqlite3_column_int64(st, it->second));
+      using V = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<V, std::string>) v = Text(st, it->second);
+      else if constexpr (std::is_floating_point_v<V>) {
+        // SQLite stores an infinity as a REAL; NULL (an absent value) reads as the default.
+        if (sqlite3_column_type(st, it->second) != SQLITE_NULL) v = sqlite3_column_double(st, it->second);
+      } else v = static_cast<V>(sqlite3_column_int64(st, it->second));
     });
     rows.push_back(std::move(r));
   }
   return rows;
 }
 
+}  // namespace
+
+template <class T>
+void ResultsDb::AddMissingColumns() {
+  std::set<std::string> have;
+  {
+    Statement s(db_, std::string("PRAGMA table_info(") + T::kName + ")", path_);
+    while (Step(db_, s.get(), path_)) have.insert(Text(s.get(), 1));
+  }
+  typename T::Row r;
+  T::Each(r, [&](const char* name, auto& field) {
+    if (!have.count(name))
+      Exec(std::string("ALTER TABLE ") + T::kName + " ADD COLUMN " + name + " " +
+           SqlType<std::decay_t<decltype(field)>>());
+  });
+}
+
+// A single statement in autocommit mode is its own transaction.
+bool ResultsDb::Insert(const RunRow& row) { return InsertRow<RunsTable>(db_, row, path_); }
+
+bool ResultsDb::HasTable(const std::string& name) const {
+  Statement s(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?", path_);
+  sqlite3_bind_text(s.get(), 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  return Step(db_, s.get(), path_) && sqlite3_column_int(s.get(), 0) > 0;
+}
+
+std::vector<RunRow> ResultsDb::Rows() const {
+  std::vector<RunRow> rows = ReadRows<RunsTable>(db_, path_);
+  if (!HasTable("bounds")) return rows;
+  // Every stored bound of a scenario is a valid lower bound: the largest is the best.
+  std::map<std::string, double> best;
+  {
+    Statement s(db_, "SELECT scenario_hash, max(lower_bound) FROM bounds GROUP BY scenario_hash", path_);
+    while (Step(db_, s.get(), path_)) best[Text(s.get(), 0)] = sqlite3_column_double(s.get(), 1);
+  }
+  for (RunRow& r : rows) {
+    const auto it = best.find(r.scenario_hash);
+    if (it == best.end()) continue;
+    r.lower_bound = it->second;
+    // A path that misses a target is no path the bound speaks of.
+    if (r.senses_all) r.gap = bounds::RelativeGap(r.length, r.lower_bound);
+  }
+  return rows;
+}
+
+std::set<std::string> ResultsDb::BoundKeys() const {
+  std::set<std::string> keys;
+  if (!HasTable("bounds")) return keys;
+  Statement s(db_, "SELECT bound_key FROM bounds", path_);
+  while (Step(db_, s.get(), path_)) keys.insert(Text(s.get(), 0));
+  return keys;
+}
+
+int64_t ResultsDb::BoundCount() const {
+  if (!HasTable("bounds")) return 0;
+  Statement s(db_, "SELECT count(*) FROM bounds", path_);
+  return Step(db_, s.get(), path_) ? sqlite3_column_int64(s.get(), 0) : 0;
+}
+
+std::vector<BoundRow> ResultsDb::Bounds() const { return ReadRows<BoundsTable>(db_, path_); }
+std::vector<ProgressRow> ResultsDb::Progress() const { return ReadRows<ProgressTable>(db_, path_); }
+
+bool ResultsDb::InsertBoundRows(const BoundRow& bound, const std::vector<ProgressRow>& progress) {
+  if (!InsertRow<BoundsTable>(db_, bound, path_)) return false;
+  for (const ProgressRow& p : progress) InsertRow<ProgressTable>(db_, p, path_);
+  return true;
+}
+
+bool ResultsDb::InsertBound(const BoundRow& bound, const std::vector<ProgressRow>& progress) {
+  Exec("BEGIN IMMEDIATE;");
+  try {
+    const bool added = InsertBoundRows(bound, progress);
+    Exec("COMMIT;");
+    return added;
+  } catch (const InputError&) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+double ResultsDb::BestLength(const std::string& scenario_hash, std::string* run_key) const {
+  Statement s(db_,
+              "SELECT run_key, length FROM runs WHERE scenario_hash = ? AND senses_all = 1 "
+              "ORDER BY length, run_key LIMIT 1",
+              path_);
+  sqlite3_bind_text(s.get(), 1, scenario_hash.c_str(), -1, SQLITE_TRANSIENT);
+  if (!Step(db_, s.get(), path_)) {
+    if (run_key) run_key->clear();
+    return std::numeric_limits<double>::infinity();
+  }
+  if (run_key) *run_key = Text(s.get(), 0);
+  return sqlite3_column_double(s.get(), 1);
+}
+
 int64_t ResultsDb::MergeFrom(const std::string& path) {
-  const std::vector<RunRow> rows = ResultsDb(path, Mode::kReadOnly, "merge").Rows();
+  std::vector<RunRow> rows;
+  std::vector<BoundRow> bounds;
+  std::map<std::string, std::vector<ProgressRow>> progress;  // by bound key
+  {
+    const ResultsDb in(path, Mode::kReadOnly, "merge");
+    rows = in.Rows();
+    bounds = in.Bounds();
+    for (ProgressRow& p : in.Progress()) progress[p.bound_key].push_back(std::move(p));
+  }
   const int64_t before = Count();
   Exec("BEGIN IMMEDIATE;");
   try {
     for (const RunRow& r : rows) Insert(r);
+    // A bound already here keeps its own progress: nothing is stored twice.
+    for (const BoundRow& b : bounds) InsertBoundRows(b, progress[b.bound_key]);
     Exec("COMMIT;");
   } catch (const InputError&) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);

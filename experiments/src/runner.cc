@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/error.h"
 
 namespace sensepath::experiments {
@@ -42,7 +43,43 @@ std::string Duration(double s) {
   return buf;
 }
 
+// Runs work(i) for every i < n on up to `jobs` threads; work returns false to stop handing out
+// more (an error).
+template <class Work>
+void ParallelFor(size_t n, int jobs, Work&& work) {
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto worker = [&]() {
+    for (size_t i; !stop && (i = next.fetch_add(1)) < n;)
+      if (!work(i)) stop = true;
+  };
+  std::vector<std::thread> threads;
+  const int t = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<size_t>(1, n))));
+  for (int j = 0; j < t; ++j) threads.emplace_back(worker);
+  for (auto& th : threads) th.join();
+}
+
 }  // namespace
+
+std::string BoundKey(const std::string& scenario_hash, const std::string& all_options,
+                     double time_limit_s) {
+  return HashHex("sensepath.bound/1|" + scenario_hash + "|" + all_options + "|" + Num(time_limit_s));
+}
+
+std::vector<BoundSpecRun> ExpandBounds(const ExperimentConfig& c, int k, int n) {
+  std::vector<BoundSpecRun> out;
+  if (!c.bound.enabled) return out;
+  std::set<std::string> seen;
+  for (size_t si = 0; si < c.scenarios.size(); ++si) {
+    if (static_cast<int>(si % n) != k - 1) continue;
+    BoundSpecRun b;
+    b.scenario = static_cast<int>(si);
+    b.scenario_hash = ScenarioHash(c.scenarios[si]);
+    b.key = BoundKey(b.scenario_hash, c.bound.all_options, c.bound.time_limit_s);
+    if (seen.insert(b.key).second) out.push_back(std::move(b));
+  }
+  return out;
+}
 
 std::string RunKey(const std::string& scenario_hash, const std::string& planner,
                    const std::string& canonical_options, double step_rad, uint64_t seed,
@@ -107,6 +144,78 @@ void ParseShard(const std::string& text, int* k, int* n) {
     throw InputError("--shard: need 1 <= K <= N, got '" + text + "'");
 }
 
+namespace {
+
+// The bounds of this shard's scenarios not stored yet, each against the shortest stored run on
+// its scenario (so it can stop once the gap closes), each committed with its progress.
+void RunBounds(const ExperimentConfig& c, ResultsDb& db, const RunnerOptions& o,
+               RunnerSummary& summary, const std::string& version, const std::string& host,
+               const std::string& cpu, std::ostream& log, std::string* error) {
+  const std::vector<BoundSpecRun> listed = ExpandBounds(c, o.shard_k, o.shard_n);
+  summary.bounds_listed = static_cast<int64_t>(listed.size());
+  const std::set<std::string> done = db.BoundKeys();
+  std::vector<const BoundSpecRun*> todo;
+  for (const BoundSpecRun& b : listed) {
+    if (done.count(b.key)) ++summary.bounds_skipped;
+    else todo.push_back(&b);
+  }
+  if (todo.empty()) return;
+  log << "sensepath: experiment: lower bounds of " << todo.size() << " scenarios\n";
+  const double limit =
+      c.bound.time_limit_s > 0 ? c.bound.time_limit_s : std::numeric_limits<double>::infinity();
+  std::mutex mutex;  // guards db, summary, log, error
+  ParallelFor(todo.size(), o.jobs, [&](size_t i) -> bool {
+    const BoundSpecRun& spec = *todo[i];
+    const Scenario& s = c.scenarios[spec.scenario];
+    BoundRow row;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      try {
+        row.upper_bound = db.BestLength(spec.scenario_hash, &row.upper_run_key);
+      } catch (const std::exception& e) {
+        *error = e.what();
+        return false;
+      }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const bounds::TourBound b = bounds::TourLowerBound(s, c.bound.tour, row.upper_bound, limit);
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row.bound_key = spec.key;
+    row.experiment = c.name;
+    row.scenario_id = s.id;
+    row.scenario_hash = spec.scenario_hash;
+    row.options = c.bound.all_options;
+    row.time_limit_s = c.bound.time_limit_s;
+    row.status = ToString(b.status);
+    row.message = b.message;
+    row.lower_bound = b.lower_bound;
+    row.lower_bound_rt = b.lower_bound / s.vehicle.turn_radius;
+    row.rounds = b.rounds;
+    row.cells = b.cells;
+    row.code_version = version;
+    row.hostname = host;
+    row.cpu = cpu;
+    row.finished_at = UtcNow();
+    std::vector<ProgressRow> progress;
+    for (const bounds::ProgressPoint& p : b.progress)
+      progress.push_back({spec.key, spec.scenario_hash, p.time_s, p.lower_bound, p.upper_bound});
+    std::lock_guard<std::mutex> lock(mutex);
+    if (b.status == PlanStatus::kInvalidInput)  // stored (a bound of 0) so a resume does not retry
+      log << "sensepath: experiment: note: no bound for scenario '" << s.id << "': " << b.message
+          << "\n";
+    try {
+      db.InsertBound(row, progress);
+    } catch (const std::exception& e) {
+      *error = e.what();
+      return false;
+    }
+    ++summary.bounds_ran;
+    return true;
+  });
+}
+
+}  // namespace
+
 RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& registry,
                             ResultsDb& db, const RunnerOptions& o, std::ostream& log) {
   using Clock = std::chrono::steady_clock;
@@ -131,7 +240,6 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
     all_options.push_back(CanonicalOptions(p.all_options));
   }
 
-  std::atomic<size_t> next{0};
   std::mutex mutex;  // guards db, summary, log, error
   std::string error;
   auto last_draw = Clock::now() - std::chrono::seconds(1);
@@ -151,15 +259,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
         << Duration(elapsed) << " ETA " << Duration(eta) << "   " << std::flush;
   };
 
-  const int jobs = std::max(1, std::min<int>(o.jobs, std::max(1, total)));
-  auto worker = [&]() {
-    for (;;) {
-      const size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error.empty()) return;
-      }
+  ParallelFor(todo.size(), o.jobs, [&](size_t i) -> bool {
       const RunSpec& r = *todo[i];
       const Scenario& s = c.scenarios[r.scenario];
       const PlannerSpec& p = c.planners[r.planner];
@@ -176,7 +276,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex);
         error = p.label + ": " + e.what();
-        return;
+        return false;
       }
       RunRow row;
       row.run_key = r.key;
@@ -215,22 +315,19 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
         db.Insert(row);
       } catch (const std::exception& e) {
         error = e.what();
-        return;
+        return false;
       }
       ++summary.ran;
       if (result.status != PlanStatus::kOk) ++summary.not_ok;
       if (!result.senses_all) ++summary.unsensed;
       draw(false);
-    }
-  };
-
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
+      return true;
+  });
   if (o.progress_bar && total > 0) {
     draw(true);
     log << "\n";
   }
+  if (error.empty()) RunBounds(c, db, o, summary, version, host, cpu, log, &error);
   summary.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (!error.empty()) throw InputError("experiment: " + error);
   return summary;

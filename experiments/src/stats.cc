@@ -81,6 +81,15 @@ double OneSidedBound(const std::vector<double>& x, double p, int bins) {
   return std::max(0.0, pdf.mean + PdfQuantileZ(pdf, p) * pdf.stddev);
 }
 
+double Quantile(std::vector<double> x, double p) {
+  if (x.empty()) return 0.0;
+  std::sort(x.begin(), x.end());
+  const double h = (static_cast<double>(x.size()) - 1.0) * std::clamp(p, 0.0, 1.0);
+  const size_t lo = static_cast<size_t>(std::floor(h));
+  const size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+}
+
 Summary Summarize(const std::vector<double>& x) {
   Summary s;
   s.n = static_cast<int64_t>(x.size());
@@ -90,6 +99,8 @@ Summary Summarize(const std::vector<double>& x) {
   s.min = *std::min_element(x.begin(), x.end());
   s.max = *std::max_element(x.begin(), x.end());
   s.bound = OneSidedBound(x);
+  s.median = Quantile(x, 0.5);
+  s.p95 = Quantile(x, 0.95);
   return s;
 }
 

@@ -54,13 +54,13 @@ std::vector<int> Ints(const py::object& value, const char* name) {
   return out;
 }
 
-/// The runs as columns, one list per column of `runs` (ForEachColumn, the table's one list).
+/// The runs as columns, one list per column a reader of `runs` sees (ForEachReadColumn).
 py::dict Columns(const std::vector<experiments::RunRow>& rows) {
   std::vector<py::list> columns;
   std::vector<const char*> names;
   for (const experiments::RunRow& row : rows) {
     size_t k = 0;
-    experiments::ForEachColumn(row, [&](const char* name, const auto& field) {
+    experiments::ForEachReadColumn(row, [&](const char* name, const auto& field) {
       if (k == columns.size()) {
         columns.emplace_back();
         names.push_back(name);
@@ -70,7 +70,7 @@ py::dict Columns(const std::vector<experiments::RunRow>& rows) {
   }
   if (rows.empty()) {  // the columns of an empty table
     experiments::RunRow none;
-    experiments::ForEachColumn(none, [&](const char* name, const auto&) {
+    experiments::ForEachReadColumn(none, [&](const char* name, const auto&) {
       names.push_back(name);
       columns.emplace_back();
     });

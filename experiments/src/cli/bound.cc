@@ -76,9 +76,7 @@ Command AddBoundCommand(CLI::App& parent) {
             const bounds::TourBound b = bounds::TourLowerBound(scenario, options, upper, remaining);
             if (b.status == PlanStatus::kInvalidInput) throw InputError(b.message);
             const double rt = scenario.vehicle.turn_radius;
-            const double gap = std::isfinite(upper) && b.lower_bound > 0.0 ? upper / b.lower_bound - 1.0
-                               : std::isfinite(upper) && upper == 0.0    ? 0.0
-                                                                         : std::nan("");
+            const double gap = bounds::RelativeGap(upper, b.lower_bound);
             if (a->json) {
               nlohmann::json j = {{"schema", "sensepath.bound/1"},
                                   {"status", ToString(b.status)},

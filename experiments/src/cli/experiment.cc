@@ -72,6 +72,11 @@ Command AddExperimentCommand(CLI::App& parent) {
                                    experiments::EffectiveMemoryLimitMb(config, o.jobs)},
                                   {"skipped_planners", config.skipped_planners},
                                   {"runs", runs.size()}};
+              j["bound"] = config.bound.enabled
+                               ? nlohmann::json{{"time_limit_s", config.bound.time_limit_s},
+                                                {"options", nlohmann::json::parse(config.bound.all_options)},
+                                                {"scenarios", experiments::ExpandBounds(config, o.shard_k, o.shard_n).size()}}
+                               : nlohmann::json();
               nlohmann::json planners = nlohmann::json::array();
               for (const auto& p : config.planners)
                 planners.push_back({{"name", p.name}, {"label", p.label}, {"options", p.options}});
@@ -87,6 +92,9 @@ Command AddExperimentCommand(CLI::App& parent) {
                       << " not ok (limits), " << s.unsensed << " not sensing every target, "
                       << s.listed << " listed";
             if (o.shard_n > 1) std::cerr << " in shard " << o.shard_k << "/" << o.shard_n;
+            if (config.bound.enabled)
+              std::cerr << "; " << s.bounds_ran << " lower bounds done, " << s.bounds_skipped
+                        << " already in " << db_path;
             std::cerr << ", " << s.wall_s << " s\n";
             return 0;
           }};

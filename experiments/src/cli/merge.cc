@@ -1,4 +1,4 @@
-// `sensepath merge OUT IN...`: joins shard databases (INSERT OR IGNORE by run key).
+// `sensepath merge OUT IN...`: joins shard databases (INSERT OR IGNORE by run key and bound key).
 #include <iostream>
 #include <memory>
 
@@ -26,9 +26,11 @@ Command AddMergeCommand(CLI::App& parent) {
             for (const auto& in : a->in) ResultsDb(in, ResultsDb::Mode::kReadOnly, "merge");
             ResultsDb out(a->out, ResultsDb::Mode::kReadWrite, "merge: OUT");
             int64_t added = 0;
+            const int64_t bounds_before = out.BoundCount();
             for (const auto& in : a->in) added += out.MergeFrom(in);
             std::cerr << "sensepath: merge: " << added << " runs added, " << out.Count()
-                      << " in " << a->out << "\n";
+                      << " in " << a->out << "; " << out.BoundCount() - bounds_before
+                      << " lower bounds added, " << out.BoundCount() << " in " << a->out << "\n";
             return 0;
           }};
 }

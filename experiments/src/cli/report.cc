@@ -29,7 +29,8 @@ Command AddReportCommand(CLI::App& parent) {
                 "and seed), every column, instead of a table");
   app->add_option("--metric", a->metric,
                   "length_rt, length, wall_s, time_to_best_s, nodes_expanded, peak_nodes, "
-                  "evaluations, iterations")
+                  "evaluations, iterations, gap (length / the scenario's certified lower bound "
+                  "- 1: mean, median, 95th percentile; needs a config with bound:)")
       ->capture_default_str();
   app->add_option("--paired", a->paired,
                   "A,B: statistics of A - B on the same scenarios (mean + 3 sigma, §4.2.1)");

@@ -83,4 +83,8 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
                          double upper_bound = std::numeric_limits<double>::infinity(),
                          double time_limit_s = std::numeric_limits<double>::infinity());
 
+/// upper / lower - 1, how far a path of length `upper` lies above the bound `lower`: 0 when both
+/// are 0 (the start senses every target); NaN when `upper` is not finite or only `lower` is 0.
+double RelativeGap(double upper, double lower);
+
 }  // namespace sensepath::bounds

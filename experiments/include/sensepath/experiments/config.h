@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/options.h"
 #include "sensepath/core/registry.h"
 #include "sensepath/core/scenario.h"
@@ -26,6 +27,17 @@ struct PlannerSpec {
   bool optional = false;  ///< skipped with a note when `name` is not registered
 };
 
+/// The config's `bound:` section: a certified lower bound (bounds/tour_bound.h) computed once per
+/// scenario after its runs, against the shortest of them, so every run gets a gap.
+struct BoundSpec {
+  bool enabled = false;
+  double time_limit_s = 60.0;  ///< per scenario; 0 = none (the options' limits still stop it)
+  KeyValues options;           ///< the TourBoundOptions keys the config gave
+  bounds::TourBoundOptions tour;  ///< with `options` applied
+  /// Every TourBoundOptions key with its value, canonical JSON (part of the bound key).
+  std::string all_options;
+};
+
 struct ExperimentConfig {
   std::string name;                  ///< defaults to the config file's stem
   std::vector<Scenario> scenarios;   ///< every source concatenated, ids made unique
@@ -36,6 +48,7 @@ struct ExperimentConfig {
   double time_limit_s = 60.0;        ///< per run; thesis §4.1.1: one minute. 0 = none
   int64_t node_limit = 0;            ///< 0 = none
   double memory_limit_mb = 0.0;      ///< per run; 0 = DefaultMemoryLimitMb() / jobs
+  BoundSpec bound;
 };
 
 /// Reads a YAML or JSON file into JSON (YAML maps/sequences/scalars become JSON; scalars that

@@ -24,7 +24,9 @@ std::string RenderTable(const Table& table, const std::string& format);
 std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format);
 
 /// The value a metric takes in a row: length_rt, length, wall_s, time_to_best_s,
-/// nodes_expanded, peak_nodes, evaluations or iterations. Throws InputError naming --metric.
+/// nodes_expanded, peak_nodes, evaluations, iterations or gap (NaN when no bound of the run's
+/// scenario is stored; such runs are left out of every statistic). Throws InputError naming
+/// --metric.
 double MetricValue(const RunRow& row, const std::string& metric);
 void CheckMetric(const std::string& metric);
 
@@ -35,10 +37,13 @@ struct GroupStats {
   int64_t runs = 0;      ///< every run of the group
   int64_t not_ok = 0;    ///< stopped by a limit or failed (thesis §4.1.1: noted, still used)
   int64_t unsensed = 0;  ///< results that do not sense every target: left out of the stats
-  Summary stats;         ///< over the runs that sense every target
+  int64_t no_value = 0;  ///< runs sensing every target without a value (gap: no bound stored)
+  Summary stats;         ///< over the runs that sense every target and have a value
 };
 /// Groups in order of label (first appearance), step, target count.
 std::vector<GroupStats> GroupSummaries(const std::vector<RunRow>& rows, const std::string& metric);
+/// One row per group: mean, sigma, the 99.7 % bound, min and max; for `gap` mean, median, 95th
+/// percentile and max, with the runs that had no bound (`no_bound`).
 Table SummaryTable(const std::vector<GroupStats>& groups, const std::string& metric);
 
 struct PairedGroup {

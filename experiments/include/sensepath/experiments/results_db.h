@@ -11,8 +11,16 @@
 // is refused with SQLite's own words), the schema version (PRAGMA user_version; a database of
 // a newer sensepath is refused, never rewritten), and that an existing SQLite file holds a
 // `runs` table (a foreign database is refused). Read-only opening (`report`) writes nothing.
+//
+// Sweeps that ask for a lower bound (config `bound:`) also fill `bounds`, one row per scenario
+// and bound setting (its key, a hash of the scenario's content, the bound's options and time
+// limit, is UNIQUE), and `progress`, the bound's lower and upper bound against time, as OMPL's
+// `progress` table; a bound and its progress are committed together. A run's `lower_bound` is
+// the largest stored bound of its scenario's content and its `gap` is length / lower_bound - 1:
+// both are derived when reading, never stored, so a bound computed later applies to every run.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -57,6 +65,9 @@ struct RunRow {
   std::string hostname;
   std::string cpu;
   std::string finished_at;  ///< UTC, ISO 8601
+  // Derived on reading (ForEachDerivedColumn), NaN when no bound of the scenario is stored.
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();  ///< the largest stored bound
+  double gap = std::numeric_limits<double>::quiet_NaN();  ///< RelativeGap(length, lower_bound)
 };
 
 /// The one list of the columns of `runs`, in order: calls f(name, field) for every column with
@@ -78,9 +89,75 @@ void ForEachColumn(Row& r, F&& f) {
   f("finished_at", r.finished_at);
 }
 
-/// The schema version this build writes (PRAGMA user_version); databases of older versions are
-/// upgraded in place (missing columns added), newer ones refused.
-inline constexpr int kResultsSchemaVersion = 2;
+/// The columns of a run derived on reading from `bounds` (not stored in `runs`).
+template <class Row, class F>
+void ForEachDerivedColumn(Row& r, F&& f) {
+  f("lower_bound", r.lower_bound); f("gap", r.gap);
+}
+/// Every column a reader of runs sees (`report --runs`, Python's load_runs): stored, then derived.
+template <class Row, class F>
+void ForEachReadColumn(Row& r, F&& f) {
+  ForEachColumn(r, f);
+  ForEachDerivedColumn(r, f);
+}
+
+/// One row of `bounds`: a certified lower bound of one scenario (bounds/tour_bound.h).
+struct BoundRow {
+  std::string bound_key;  ///< BoundKey()
+  std::string experiment;
+  std::string scenario_id;
+  std::string scenario_hash;
+  std::string options;     ///< every TourBoundOptions key with its value, canonical JSON
+  double time_limit_s = 0.0;  ///< 0 = none
+  std::string status;      ///< TourBound::status
+  std::string message;
+  double lower_bound = 0.0;
+  double lower_bound_rt = 0.0;
+  /// The shortest length of the runs on this scenario stored when the bound started (what it
+  /// refined against); infinity when there was none.
+  double upper_bound = std::numeric_limits<double>::infinity();
+  std::string upper_run_key;  ///< the run of upper_bound, "" if none
+  int64_t rounds = 0;
+  int64_t cells = 0;
+  double wall_s = 0.0;
+  std::string code_version;
+  std::string hostname;
+  std::string cpu;
+  std::string finished_at;
+};
+
+template <class Row, class F>
+void ForEachBoundColumn(Row& r, F&& f) {
+  f("bound_key", r.bound_key); f("experiment", r.experiment); f("scenario_id", r.scenario_id);
+  f("scenario_hash", r.scenario_hash); f("options", r.options);
+  f("time_limit_s", r.time_limit_s); f("status", r.status); f("message", r.message);
+  f("lower_bound", r.lower_bound); f("lower_bound_rt", r.lower_bound_rt);
+  f("upper_bound", r.upper_bound); f("upper_run_key", r.upper_run_key); f("rounds", r.rounds);
+  f("cells", r.cells); f("wall_s", r.wall_s); f("code_version", r.code_version);
+  f("hostname", r.hostname); f("cpu", r.cpu); f("finished_at", r.finished_at);
+}
+
+/// One row of `progress`: the bound `bound_key` at `time_s` seconds after it started (one per
+/// refinement round that raised it, TourBound::progress).
+struct ProgressRow {
+  std::string bound_key;
+  std::string scenario_hash;
+  double time_s = 0.0;
+  double lower_bound = 0.0;
+  double upper_bound = std::numeric_limits<double>::infinity();
+};
+
+template <class Row, class F>
+void ForEachProgressColumn(Row& r, F&& f) {
+  f("bound_key", r.bound_key); f("scenario_hash", r.scenario_hash); f("time_s", r.time_s);
+  f("lower_bound", r.lower_bound); f("upper_bound", r.upper_bound);
+}
+
+/// The schema version this build writes (PRAGMA user_version): 1 `runs`; 2 added its column
+/// all_options and memory_limit_mb; 3 added the tables `bounds` and `progress`. Databases of
+/// older versions are upgraded in place when opened read-write (missing columns and tables
+/// added, empty) and read as they are read-only (no bounds); newer ones are refused.
+inline constexpr int kResultsSchemaVersion = 3;
 
 class ResultsDb {
  public:
@@ -97,16 +174,35 @@ class ResultsDb {
   std::set<std::string> Keys() const;
   /// Inserts in its own transaction; a row whose key exists is ignored. Returns true if added.
   bool Insert(const RunRow& row);
-  /// Every row, in the order stored.
+  /// Every row, in the order stored, with its derived columns (lower_bound, gap).
   std::vector<RunRow> Rows() const;
-  /// Copies every row of another database file whose key is not here yet; returns rows added.
-  /// The input is opened read-only and checked as the constructor checks; its errors name it.
+  /// Copies every run and every bound (with its progress) of another database file whose key
+  /// is not here yet, in one transaction; returns runs added. The input is opened read-only and
+  /// checked as the constructor checks; its errors name it.
   int64_t MergeFrom(const std::string& path);
+
+  /// Bound keys already stored.
+  std::set<std::string> BoundKeys() const;
+  /// Inserts a bound and its progress in one transaction; nothing when the key exists. Returns
+  /// true if added.
+  bool InsertBound(const BoundRow& bound, const std::vector<ProgressRow>& progress);
+  /// Every bound, and every progress point, in the order stored (none in an older database).
+  std::vector<BoundRow> Bounds() const;
+  std::vector<ProgressRow> Progress() const;
+  int64_t BoundCount() const;
+  /// The shortest run that senses every target of the scenario with this content hash:
+  /// its length (infinity when there is none) and key.
+  double BestLength(const std::string& scenario_hash, std::string* run_key) const;
   int64_t Count() const;
 
  private:
   void Exec(const std::string& sql) const;
   void Check(Mode mode);
+  bool HasTable(const std::string& name) const;
+  template <class Table>
+  void AddMissingColumns();
+  // InsertBound without its own transaction (MergeFrom holds one).
+  bool InsertBoundRows(const BoundRow& bound, const std::vector<ProgressRow>& progress);
   sqlite3* db_ = nullptr;
   std::string path_;
 };

@@ -2,7 +2,9 @@
 // The experiment runner (`sensepath experiment`): expands a config into a deterministic run
 // list (scenario x planner x step x seed, in config order), optionally keeps one shard of it,
 // skips runs already in the database, and runs the rest on a thread pool, one planner object
-// per run, storing each result in its own transaction (results_db.h).
+// per run, storing each result in its own transaction (results_db.h). A config with `bound:`
+// then computes the lower bound of every scenario whose bound is not stored yet, once per
+// scenario (not per planner), against the shortest stored run on it.
 
 #include <cstdint>
 #include <functional>
@@ -43,6 +45,19 @@ double EffectiveMemoryLimitMb(const ExperimentConfig& config, int jobs);
 /// keys are dropped.
 std::vector<RunSpec> ExpandRuns(const ExperimentConfig& config, int jobs);
 
+/// The bound key: hash of the scenario's content, every bound option and the bound's time limit.
+std::string BoundKey(const std::string& scenario_hash, const std::string& all_options,
+                     double time_limit_s);
+
+struct BoundSpecRun {
+  int scenario = 0;  ///< index into ExperimentConfig::scenarios
+  std::string scenario_hash;
+  std::string key;   ///< BoundKey()
+};
+/// The bounds shard `k` of `n` computes (none without `bound:`): scenario i with i % n == k - 1,
+/// so each scenario's bound is computed by one shard; duplicate keys are dropped.
+std::vector<BoundSpecRun> ExpandBounds(const ExperimentConfig& config, int k = 1, int n = 1);
+
 /// Shard `k` of `n` (1 <= k <= n): runs i with i % n == k - 1.
 std::vector<RunSpec> Shard(const std::vector<RunSpec>& runs, int k, int n);
 /// Parses "K/N"; throws InputError naming --shard.
@@ -60,6 +75,9 @@ struct RunnerSummary {
   int64_t ran = 0;
   int64_t not_ok = 0;    ///< status other than ok (limits, failures)
   int64_t unsensed = 0;  ///< result does not sense every target
+  int64_t bounds_listed = 0;   ///< bounds of this shard's scenarios
+  int64_t bounds_skipped = 0;  ///< already in the database
+  int64_t bounds_ran = 0;
   double wall_s = 0.0;
 };
 

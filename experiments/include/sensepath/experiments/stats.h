@@ -41,10 +41,15 @@ double PdfQuantileZ(const ZPdf& pdf, double p = kConfidence);
 /// The upper end of the one-sided p interval [0, bound] in data units: mu + a sigma (§4.1.2).
 double OneSidedBound(const std::vector<double>& x, double p = kConfidence, int bins = kPdfBins);
 
+/// The p-quantile (0 <= p <= 1) by linear interpolation between order statistics (the sample
+/// quantile of Hyndman and Fan's definition 7, numpy's default); 0 for no data.
+double Quantile(std::vector<double> x, double p);
+
 struct Summary {
   int64_t n = 0;
   double mean = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
   double bound = 0.0;  ///< OneSidedBound at kConfidence
+  double median = 0.0, p95 = 0.0;  ///< Quantile at 0.5 and 0.95
 };
 Summary Summarize(const std::vector<double>& x);
 

@@ -25,6 +25,7 @@ sensepath_add_test(discrete_test
 sensepath_add_test(experiments_test
   SOURCES experiments/registry_test.cc experiments/svg_test.cc experiments/landscape_test.cc
           experiments/stats_test.cc experiments/runner_test.cc experiments/capabilities_test.cc
+          experiments/gaps_test.cc
   LIBS sensepath::experiments sensepath_test_support)
 
 # OMPL is the Dubins oracle. Only libompl itself is linked (OMPL_LIBRARIES also lists Boost

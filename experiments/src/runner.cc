@@ -70,13 +70,14 @@ std::vector<BoundSpecRun> ExpandBounds(const ExperimentConfig& c, int k, int n) 
   std::vector<BoundSpecRun> out;
   if (!c.bound.enabled) return out;
   std::set<std::string> seen;
+  size_t distinct = 0;
   for (size_t si = 0; si < c.scenarios.size(); ++si) {
-    if (static_cast<int>(si % n) != k - 1) continue;
     BoundSpecRun b;
     b.scenario = static_cast<int>(si);
     b.scenario_hash = ScenarioHash(c.scenarios[si]);
     b.key = BoundKey(b.scenario_hash, c.bound.all_options, c.bound.time_limit_s);
-    if (seen.insert(b.key).second) out.push_back(std::move(b));
+    if (!seen.insert(b.key).second) continue;
+    if (static_cast<int>(distinct++ % n) == k - 1) out.push_back(std::move(b));
   }
   return out;
 }

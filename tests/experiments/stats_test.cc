@@ -143,5 +143,19 @@ TEST(Stats, FitNeedsTwoSteps) {
   EXPECT_THROW(FitZeroSlopeQuadratic({0.2, 0.3}, {1.0}), InputError);
 }
 
+TEST(Stats, QuantilesInterpolateBetweenOrderStatistics) {
+  // numpy.percentile([4, 1, 3, 2], [0, 50, 95, 100]) = 1, 2.5, 3.85, 4.
+  const std::vector<double> x = {4, 1, 3, 2};
+  EXPECT_DOUBLE_EQ(Quantile(x, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(Quantile(x, 0.5), 2.5);
+  EXPECT_NEAR(Quantile(x, 0.95), 3.85, 1e-12);
+  EXPECT_DOUBLE_EQ(Quantile(x, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(Quantile({7}, 0.95), 7.0);
+  EXPECT_EQ(Quantile({}, 0.5), 0.0);
+  const Summary s = Summarize({5, 1, 3});
+  EXPECT_DOUBLE_EQ(s.median, 3.0);
+  EXPECT_DOUBLE_EQ(s.p95, 3.0 + 0.9 * 2.0);
+}
+
 }  // namespace
 }  // namespace sensepath::experiments

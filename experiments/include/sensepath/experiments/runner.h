@@ -54,8 +54,8 @@ struct BoundSpecRun {
   std::string scenario_hash;
   std::string key;   ///< BoundKey()
 };
-/// The bounds shard `k` of `n` computes (none without `bound:`): scenario i with i % n == k - 1,
-/// so each scenario's bound is computed by one shard; duplicate keys are dropped.
+/// The bounds shard `k` of `n` computes (none without `bound:`): of the distinct bound keys in
+/// scenario order, the i-th with i % n == k - 1, so each bound is computed by one shard.
 std::vector<BoundSpecRun> ExpandBounds(const ExperimentConfig& config, int k = 1, int n = 1);
 
 /// Shard `k` of `n` (1 <= k <= n): runs i with i % n == k - 1.

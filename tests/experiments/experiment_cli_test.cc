@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -246,6 +248,138 @@ TEST_F(ExperimentCli, ReportTablesInEveryFormat) {
   ExpectOneLineError("report --db r.sqlite --metric speed", "--metric");
   ExpectOneLineError("report --db none.sqlite", "none.sqlite");
   ExpectOneLineError("report --db r.sqlite --paired along,ghost", "ghost");
+}
+
+// CSV text as rows of named fields.
+std::vector<std::map<std::string, std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::map<std::string, std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  while (std::getline(in, line)) {
+    if (header.empty()) {
+      header = split(line);
+      continue;
+    }
+    const auto f = split(line);
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < f.size(); ++i) row[header[i]] = f[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(ExperimentCli, GapsQuickConfigReportsEachPlannersGapToTheBound) {
+  const std::string config = source_ + "/experiments/configs/gaps-quick.yaml";
+  CliRun r = Sensepath("experiment '" + config + "' --db g.sqlite --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("3 lower bounds done"), std::string::npos) << r.err;
+  const ResultsDb db((dir_ / "g.sqlite").string(), ResultsDb::Mode::kReadOnly);
+  std::map<std::string, double> bound;
+  for (const auto& b : db.Bounds()) bound[b.scenario_hash] = b.lower_bound;
+  ASSERT_EQ(bound.size(), 3u);
+  // The gaps, from the stored lengths and bounds, by planner.
+  std::map<std::string, std::vector<double>> gaps;
+  for (const RunRow& row : db.Rows()) {
+    ASSERT_TRUE(row.senses_all) << row.label;
+    EXPECT_LE(bound.at(row.scenario_hash), row.length * (1 + 1e-9)) << row.label;
+    gaps[row.label].push_back(row.length / bound.at(row.scenario_hash) - 1.0);
+  }
+  EXPECT_EQ(gaps.size(), 9u) << "every planner of the config ran";
+  r = Sensepath("report --db g.sqlite --metric gap --format csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto table = ParseCsv(r.out);
+  ASSERT_EQ(table.size(), 9u) << r.out;
+  for (const auto& row : table) {
+    std::vector<double> x = gaps.at(row.at("planner"));
+    std::sort(x.begin(), x.end());
+    ASSERT_EQ(x.size(), 3u);
+    const double mean = (x[0] + x[1] + x[2]) / 3.0;
+    // Six significant digits in the table.
+    EXPECT_NEAR(std::stod(row.at("mean_gap")), mean, 1e-5 * std::max(1.0, mean)) << r.out;
+    EXPECT_NEAR(std::stod(row.at("median_gap")), x[1], 1e-5 * std::max(1.0, x[1])) << r.out;
+    const double p95 = x[1] + 0.9 * (x[2] - x[1]);
+    EXPECT_NEAR(std::stod(row.at("p95_gap")), p95, 1e-5 * std::max(1.0, p95)) << r.out;
+    EXPECT_EQ(row.at("no_bound"), "0");
+  }
+  r = Sensepath("report --db g.sqlite --metric gap");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| planner | step_rad | targets | runs | not_ok | unsensed | no_bound | "
+                       "mean_gap | median_gap | p95_gap | max_gap |"),
+            std::string::npos)
+      << r.out;
+  // The runs carry their bound and gap; JSON null where a run has none.
+  r = Sensepath("report --db g.sqlite --runs --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json first = json::parse(r.out.substr(0, r.out.find('\n')));
+  EXPECT_EQ(first["lower_bound"].get<double>(), bound.at(first["scenario_hash"]));
+  // Merged into a database of the same runs without bounds, the bounds come along.
+  ASSERT_EQ(Sensepath("merge m.sqlite g.sqlite").code, 0);
+  EXPECT_EQ(ResultsDb((dir_ / "m.sqlite").string()).Bounds().size(), 3u);
+}
+
+TEST_F(ExperimentCli, SigkillDuringTheBoundsThenResumeKeepsEachBoundOnce) {
+  // The runs first (the same runs: a run's key does not depend on the bound), then the bound
+  // phase alone, killed once a bound is stored.
+  const std::string quick = Slurp(source_ + "/experiments/configs/gaps-quick.yaml");
+  Write("runs.yaml", quick.substr(0, quick.find("bound:")));
+  Write("b.yaml", quick);
+  ASSERT_EQ(Sensepath("experiment runs.yaml --db k.sqlite --jobs 1").code, 0);
+  const std::string db = (dir_ / "k.sqlite").string();
+  const std::string config = (dir_ / "b.yaml").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(bin_.c_str(), bin_.c_str(), "experiment", config.c_str(), "--db", db.c_str(), "--jobs",
+          "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    try {
+      if (ResultsDb(db, ResultsDb::Mode::kReadOnly).BoundCount() >= 1) break;
+    } catch (const std::exception&) {
+    }
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::vector<sensepath::experiments::BoundRow> kept;
+  std::map<std::string, int> kept_points;
+  {
+    const ResultsDb d(db, ResultsDb::Mode::kReadOnly);
+    kept = d.Bounds();
+    for (const auto& p : d.Progress()) ++kept_points[p.bound_key];
+  }
+  ASSERT_GE(kept.size(), 1u);
+  EXPECT_LT(kept.size(), 3u) << "the sweep finished before it was killed; the test proves less";
+  const CliRun r = Sensepath("experiment b.yaml --db k.sqlite --jobs 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(3 - kept.size()) + " lower bounds done, " +
+                       std::to_string(kept.size()) + " already"),
+            std::string::npos)
+      << r.err;
+  const ResultsDb d(db, ResultsDb::Mode::kReadOnly);
+  const auto bounds = d.Bounds();
+  ASSERT_EQ(bounds.size(), 3u);
+  std::set<std::string> hashes;
+  for (const auto& b : bounds) hashes.insert(b.scenario_hash);
+  EXPECT_EQ(hashes.size(), 3u);
+  std::map<std::string, int> points;
+  for (const auto& p : d.Progress()) ++points[p.bound_key];
+  for (const auto& b : kept) {
+    EXPECT_EQ(points[b.bound_key], kept_points[b.bound_key]) << "progress of a stored bound";
+    EXPECT_GT(points[b.bound_key], 0);
+  }
+  for (const auto& b : bounds) EXPECT_GT(points[b.bound_key], 0) << b.scenario_id;
 }
 
 // Every figure the pipeline draws, by thesis number.

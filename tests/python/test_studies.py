@@ -89,11 +89,28 @@ def test_run_experiment_and_load_runs(tmp_path):
         assert p.length == row.length and p.status == row.status
         assert without_stats(json.loads(row.path_json)) == without_stats(p.to_dict())
     assert len(sensepath.load_runs(db, latest=True)) == 8
-    # One column per column of the table, with its values.
+    # One column per column of the table, with its values, then the two derived from bounds
+    # (none here: the config asks for no bound).
     with sqlite3.connect(db) as con:
-        assert list(runs.columns) == [r[1] for r in con.execute("PRAGMA table_info(runs)")]
+        assert list(runs.columns) == [r[1] for r in con.execute("PRAGMA table_info(runs)")] + [
+            "lower_bound", "gap"]
         lengths = dict(con.execute("SELECT run_key, length FROM runs"))
     assert dict(zip(runs["run_key"], runs["length"])) == lengths
+    assert runs["gap"].isna().all()
+
+
+def test_a_config_with_a_bound_gives_every_run_its_gap(tmp_path):
+    db = tmp_path / "bound.sqlite"
+    sensepath.run_experiment({**CONFIG, "bound": {"time_limit_s": 1}}, db, jobs=2)
+    runs = sensepath.load_runs(db)
+    with sqlite3.connect(db) as con:
+        best = dict(con.execute("SELECT scenario_hash, max(lower_bound) FROM bounds "
+                                "GROUP BY scenario_hash"))
+    assert set(best) == set(runs["scenario_hash"])
+    for row in runs.itertuples():
+        assert row.lower_bound == best[row.scenario_hash]
+        assert row.lower_bound <= row.length * (1 + 1e-9)
+        assert row.gap == pytest.approx(row.length / row.lower_bound - 1, abs=1e-12)
 
 
 def test_run_experiment_reads_config_files_and_gives_the_cli_errors(cli, tmp_path):

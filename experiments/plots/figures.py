@@ -1,4 +1,5 @@
-"""Every thesis figure of chapters 2-4 that sensepath reproduces, drawn from the experiment databases.
+"""Every thesis figure of chapters 2-4 that sensepath reproduces, and the lower-bound figure
+beyond it, drawn from the experiment databases.
 
 Each figure function takes the loaded experiments and returns (matplotlib figure, caption).
 Statistics (means, sigma, the 99.7 % bound of thesis §4.1.2, paired differences, the §4.2.1
@@ -110,6 +111,15 @@ class Experiment:
                  "b": float(r["b (zero step)"]), "min_step": float(r["min_step"]),
                  "mean_min": float(r["mean_at_min_step"]), "gap": float(r["gap_%"])}
                 for r in rows]
+
+    def table(self, flag):
+        """Rows of `sensepath report --bounds` or `--progress` (JSON Lines): the bound tables."""
+        key = (flag,)
+        if key not in self._reports:
+            text = subprocess.run([self.sensepath, "report", "--db", self.db, flag, "--format",
+                                   "json"], check=True, capture_output=True, text=True).stdout
+            self._reports[key] = [json.loads(line) for line in text.splitlines() if line.strip()]
+        return self._reports[key]
 
     def describe(self, labels=None, rows=None):
         """What was run, for a caption."""
@@ -817,6 +827,55 @@ def fig2_9(exps):
 
 
 
+# ---------------------------------------------------------------------------------------------
+# Beyond the thesis: the certified lower bound of every scenario (config gaps.yaml).
+
+def gaps_progress(exps):
+    """Lower and upper bound against time, one colour per scenario, from the table progress."""
+    exp = exps["gaps"]
+    fig, ax = plt.subplots(figsize=(7, 4.4))
+    bounds = exp.table("--bounds")
+    points = {}
+    for p in exp.table("--progress"):
+        points.setdefault(p["bound_key"], []).append(p)
+    if not bounds:
+        no_data(ax, "No bounds: the config asks for none, or none were computed.")
+        return fig, "Lower and upper bounds against time: no bounds stored. " + exp.describe()
+    gaps = []
+    for i, b in enumerate(bounds):
+        rt = b["lower_bound"] / b["lower_bound_rt"] if b["lower_bound_rt"] else 1.0
+        pts = sorted(points.get(b["bound_key"], []), key=lambda p: p["time_s"])
+        # The bound holds from each point to the next; its last value until the bound stopped.
+        t = [p["time_s"] for p in pts] + [max(b["wall_s"], pts[-1]["time_s"] if pts else 0.0)]
+        lb = [p["lower_bound"] / rt for p in pts] + [b["lower_bound"] / rt]
+        color = f"C{i % 10}"
+        ax.step(t, lb, where="post", color=color, lw=1.2)
+        if b["upper_bound"] is not None:  # JSON null: no run on the scenario gave a path
+            ax.hlines(b["upper_bound"] / rt, t[0], t[-1], colors=color, linestyles="--", lw=0.9)
+            gaps.append(b["upper_bound"] / b["lower_bound"] - 1 if b["lower_bound"] > 0 else 0.0)
+    ax.set_xscale("log")
+    ax.set_xlabel("bound's running time (s)")
+    ax.set_ylabel("path length (Rt)")
+    ax.plot([], [], "k-", label="lower bound")
+    ax.plot([], [], "k--", label="best run (upper bound)")
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("Certified lower bound against time, and the best run")
+    statuses = {}
+    for b in bounds:
+        statuses[b["status"]] = statuses.get(b["status"], 0) + 1
+    limit = exp.meta["bound"]["time_limit_s"] if exp.meta.get("bound") else 0
+    caption = (f"Lower bound (solid, from the table progress: one point per refinement round that "
+               f"raised it) and the shortest run of any planner on the scenario (dashed, the upper "
+               f"bound the refinement ran against) for {len(bounds)} scenarios, "
+               f"{limit:g} s per bound ("
+               + ", ".join(f"{n} {s}" for s, n in sorted(statuses.items()))
+               + "). Gap of the best run to the bound: "
+               + (f"median {np.median(gaps):.3f}, max {max(gaps):.3f}" if gaps else "none")
+               + ". No flyable path that senses every target is shorter than the solid line. "
+               + exp.describe())
+    return fig, caption
+
+
 def all_figures(exps, ctx):
     """ctx: {"bin": sensepath executable, "data": folder for derived data, "quick": bool}."""
     p = exps["paths"]
@@ -847,4 +906,5 @@ def all_figures(exps, ctx):
         "fig4_14": lambda: fig4_14(exps),
         "fig4_15": lambda: fig4_15(exps),
         "fig4_16": lambda: fig4_16(exps),
+        "gaps_progress": lambda: gaps_progress(exps),
     }

@@ -51,29 +51,35 @@ long long StepKey(double step) { return std::llround(step * 1e9); }
 
 }  // namespace
 
-std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format) {
+namespace {
+
+// Rows of one table with every column `each` lists, as csv (a header line) or json (one object
+// per line, numbers as numbers; NaN (no bound) and infinity (no upper bound) empty or null).
+template <class Row, class Each>
+std::string RenderColumns(const std::vector<Row>& rows, const std::string& format,
+                          const std::string& flag, Each each) {
   if (format != "csv" && format != "json")
-    throw InputError("--format: expected csv or json with --runs, got '" + format + "'");
+    throw InputError("--format: expected csv or json with " + flag + ", got '" + format + "'");
   std::ostringstream out;
   if (format == "csv") {
     Table t;
-    ForEachReadColumn(rows.empty() ? RunRow{} : rows.front(),
-                      [&](const char* name, const auto&) { t.header.push_back(name); });
-    for (const RunRow& r : rows) {
+    each(rows.empty() ? Row{} : rows.front(),
+         [&](const char* name, const auto&) { t.header.push_back(name); });
+    for (const Row& r : rows) {
       t.rows.emplace_back();
-      ForEachReadColumn(r, [&](const char*, const auto& v) {
+      each(r, [&](const char*, const auto& v) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, std::string>) t.rows.back().push_back(v);
-        else if constexpr (std::is_floating_point_v<T>)  // NaN (no bound): an empty field
+        else if constexpr (std::is_floating_point_v<T>)
           t.rows.back().push_back(std::isfinite(v) ? nlohmann::json(v).dump() : "");
         else t.rows.back().push_back(std::to_string(static_cast<int64_t>(v)));
       });
     }
     return RenderTable(t, "csv");
   }
-  for (const RunRow& r : rows) {
+  for (const Row& r : rows) {
     nlohmann::json j = nlohmann::json::object();
-    ForEachReadColumn(r, [&](const char* name, const auto& v) {  // NaN is written as null
+    each(r, [&](const char* name, const auto& v) {
       using T = std::decay_t<decltype(v)>;
       if constexpr (std::is_same_v<T, bool>) j[name] = v ? 1 : 0;
       else j[name] = v;
@@ -81,6 +87,23 @@ std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& forma
     out << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format) {
+  return RenderColumns(rows, format, "--runs",
+                       [](const RunRow& r, auto&& f) { ForEachReadColumn(r, f); });
+}
+
+std::string RenderBounds(const std::vector<BoundRow>& rows, const std::string& format) {
+  return RenderColumns(rows, format, "--bounds",
+                       [](const BoundRow& r, auto&& f) { ForEachBoundColumn(r, f); });
+}
+
+std::string RenderProgress(const std::vector<ProgressRow>& rows, const std::string& format) {
+  return RenderColumns(rows, format, "--progress",
+                       [](const ProgressRow& r, auto&& f) { ForEachProgressColumn(r, f); });
 }
 
 std::string RenderTable(const Table& t, const std::string& format) {

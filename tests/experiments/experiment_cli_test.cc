@@ -387,7 +387,7 @@ const char* kFigures[] = {"fig2_6", "fig2_9", "fig3_11", "fig3_13", "fig3_14", "
                           "fig3_16", "fig3_17", "fig3_19", "fig3_20", "fig4_1", "fig4_2",
                           "fig4_3", "fig4_4", "fig4_5", "fig4_6", "fig4_7", "fig4_8",
                           "fig4_9", "fig4_10", "fig4_11", "fig4_12", "fig4_13", "fig4_14",
-                          "fig4_15", "fig4_16"};
+                          "fig4_15", "fig4_16", "gaps_progress"};
 
 TEST_F(ExperimentCli, QuickFiguresPipelineWritesEveryFigure) {
   const std::string cmd = "cd '" + dir_.string() + "' && timeout 170 '" + source_ +

@@ -13,7 +13,7 @@ Command AddReportCommand(CLI::App& parent) {
     std::string db, format = "md", metric = "length_rt", paired, pdf;
     double pdf_step = 0.0;
     int pdf_targets = 0;
-    bool fit = false, runs = false;
+    bool fit = false, runs = false, bounds = false, progress = false;
     double fit_min = 0.177, fit_max = 0.412;
   };
   auto a = std::make_shared<Args>();
@@ -22,11 +22,18 @@ Command AddReportCommand(CLI::App& parent) {
       "Statistics of a results database (thesis §4.1.2): mean, standard deviation and the 99.7 % "
       "one-sided bound from the 5,000-bin z-score pdf, by planner x step x target count");
   app->add_option("--db", a->db, "Results database")->required();
-  app->add_option("--format", a->format, "md, csv or latex; with --runs: csv or json (JSON Lines)")
+  app->add_option("--format", a->format,
+                  "md, csv or latex; with --runs, --bounds or --progress: csv or json (JSON Lines)")
       ->capture_default_str();
   app->add_flag("--runs", a->runs,
                 "Print the runs the statistics count (the latest of each label, scenario, step "
                 "and seed), every column, instead of a table");
+  app->add_flag("--bounds", a->bounds,
+                "Print the table bounds (one certified lower bound per scenario and bound "
+                "setting), every column, instead of a table; csv or json");
+  app->add_flag("--progress", a->progress,
+                "Print the table progress (each bound's lower and upper bound against time), "
+                "every column, instead of a table; csv or json");
   app->add_option("--metric", a->metric,
                   "length_rt, length, wall_s, time_to_best_s, nodes_expanded, peak_nodes, "
                   "evaluations, iterations, gap (length / the scenario's certified lower bound "
@@ -45,14 +52,23 @@ Command AddReportCommand(CLI::App& parent) {
   app->add_option("--fit-min", a->fit_min, "Smallest step of the fit, rad")->capture_default_str();
   app->add_option("--fit-max", a->fit_max, "Largest step of the fit, rad")->capture_default_str();
   return {app, [a]() -> int {
-            if (a->runs ? a->format != "csv" && a->format != "json"
-                        : a->format != "md" && a->format != "csv" && a->format != "latex")
+            if (a->runs + a->bounds + a->progress > 1)
+              throw InputError("--runs, --bounds, --progress: give one of them");
+            const bool rows_out = a->runs || a->bounds || a->progress;
+            const std::string flag = a->runs ? "--runs" : a->bounds ? "--bounds" : "--progress";
+            if (rows_out ? a->format != "csv" && a->format != "json"
+                         : a->format != "md" && a->format != "csv" && a->format != "latex")
               throw InputError("--format: expected " +
-                               std::string(a->runs ? "csv or json with --runs" : "md, csv or latex") +
+                               (rows_out ? "csv or json with " + flag : std::string("md, csv or latex")) +
                                ", got '" + a->format + "'");
             experiments::CheckMetric(a->metric);
             // Read-only: a report never writes to (or creates anything in) the file.
             const experiments::ResultsDb db(a->db, experiments::ResultsDb::Mode::kReadOnly);
+            if (a->bounds || a->progress) {
+              std::cout << (a->bounds ? experiments::RenderBounds(db.Bounds(), a->format)
+                                      : experiments::RenderProgress(db.Progress(), a->format));
+              return 0;
+            }
             int64_t superseded = 0;
             const auto all = db.Rows();
             if (all.empty()) {

@@ -22,6 +22,9 @@ std::string RenderTable(const Table& table, const std::string& format);
 /// Rows with every column (results_db.h ForEachColumn), `format` csv (a header line) or json
 /// (one object per line, numbers as numbers).
 std::string RenderRuns(const std::vector<RunRow>& rows, const std::string& format);
+/// The tables `bounds` and `progress` (results_db.h) the same way.
+std::string RenderBounds(const std::vector<BoundRow>& rows, const std::string& format);
+std::string RenderProgress(const std::vector<ProgressRow>& rows, const std::string& format);
 
 /// The value a metric takes in a row: length_rt, length, wall_s, time_to_best_s,
 /// nodes_expanded, peak_nodes, evaluations, iterations or gap (NaN when no bound of the run's

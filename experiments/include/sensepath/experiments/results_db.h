@@ -154,7 +154,7 @@ void ForEachProgressColumn(Row& r, F&& f) {
 }
 
 /// The schema version this build writes (PRAGMA user_version): 1 `runs`; 2 added its column
-/// all_options and memory_limit_mb; 3 added the tables `bounds` and `progress`. Databases of
+/// memory_limit_mb; 3 added the tables `bounds` and `progress`. Databases of
 /// older versions are upgraded in place when opened read-write (missing columns and tables
 /// added, empty) and read as they are read-only (no bounds); newer ones are refused.
 inline constexpr int kResultsSchemaVersion = 3;

@@ -261,68 +261,68 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
   };
 
   ParallelFor(todo.size(), o.jobs, [&](size_t i) -> bool {
-      const RunSpec& r = *todo[i];
-      const Scenario& s = c.scenarios[r.scenario];
-      const PlannerSpec& p = c.planners[r.planner];
-      PlanOptions po;
-      po.seed = r.seed;
-      po.step_rad = r.step_rad;
-      po.time_limit_s = c.time_limit_s > 0 ? c.time_limit_s : std::numeric_limits<double>::infinity();
-      po.node_limit = c.node_limit;
-      po.memory_limit_mb = r.memory_limit_mb;  // runs in parallel share the machine
-      PlanResult result;
-      try {
-        const auto planner = registry.Create(p.name, p.options);  // one planner object per run
-        result = planner->Plan(s, po);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mutex);
-        error = p.label + ": " + e.what();
-        return false;
-      }
-      RunRow row;
-      row.run_key = r.key;
-      row.experiment = c.name;
-      row.scenario_id = s.id;
-      row.scenario_hash = r.scenario_hash;
-      row.scenario_json = ScenarioToJson(s).dump();
-      row.planner = p.name;
-      row.label = p.label;
-      row.options = options[r.planner];
-      row.all_options = all_options[r.planner];
-      row.step_rad = r.step_rad;
-      row.targets = static_cast<int>(s.targets.size());
-      row.seed = static_cast<int64_t>(r.seed);
-      row.time_limit_s = c.time_limit_s;
-      row.node_limit = c.node_limit;
-      row.memory_limit_mb = r.memory_limit_mb;
-      row.status = ToString(result.status);
-      row.message = result.message;
-      row.senses_all = result.senses_all;
-      row.length = result.length;
-      row.length_rt = result.length_rt();
-      row.wall_s = result.stats.wall_s;
-      row.time_to_best_s = result.stats.time_to_best_s;
-      row.nodes_expanded = result.stats.nodes_expanded;
-      row.peak_nodes = result.stats.peak_nodes;
-      row.evaluations = result.stats.evaluations;
-      row.iterations = result.stats.iterations;
-      row.path_json = ToJson(result).dump();
-      row.code_version = version;
-      row.hostname = host;
-      row.cpu = cpu;
-      row.finished_at = UtcNow();
+    const RunSpec& r = *todo[i];
+    const Scenario& s = c.scenarios[r.scenario];
+    const PlannerSpec& p = c.planners[r.planner];
+    PlanOptions po;
+    po.seed = r.seed;
+    po.step_rad = r.step_rad;
+    po.time_limit_s = c.time_limit_s > 0 ? c.time_limit_s : std::numeric_limits<double>::infinity();
+    po.node_limit = c.node_limit;
+    po.memory_limit_mb = r.memory_limit_mb;  // runs in parallel share the machine
+    PlanResult result;
+    try {
+      const auto planner = registry.Create(p.name, p.options);  // one planner object per run
+      result = planner->Plan(s, po);
+    } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex);
-      try {
-        db.Insert(row);
-      } catch (const std::exception& e) {
-        error = e.what();
-        return false;
-      }
-      ++summary.ran;
-      if (result.status != PlanStatus::kOk) ++summary.not_ok;
-      if (!result.senses_all) ++summary.unsensed;
-      draw(false);
-      return true;
+      error = p.label + ": " + e.what();
+      return false;
+    }
+    RunRow row;
+    row.run_key = r.key;
+    row.experiment = c.name;
+    row.scenario_id = s.id;
+    row.scenario_hash = r.scenario_hash;
+    row.scenario_json = ScenarioToJson(s).dump();
+    row.planner = p.name;
+    row.label = p.label;
+    row.options = options[r.planner];
+    row.all_options = all_options[r.planner];
+    row.step_rad = r.step_rad;
+    row.targets = static_cast<int>(s.targets.size());
+    row.seed = static_cast<int64_t>(r.seed);
+    row.time_limit_s = c.time_limit_s;
+    row.node_limit = c.node_limit;
+    row.memory_limit_mb = r.memory_limit_mb;
+    row.status = ToString(result.status);
+    row.message = result.message;
+    row.senses_all = result.senses_all;
+    row.length = result.length;
+    row.length_rt = result.length_rt();
+    row.wall_s = result.stats.wall_s;
+    row.time_to_best_s = result.stats.time_to_best_s;
+    row.nodes_expanded = result.stats.nodes_expanded;
+    row.peak_nodes = result.stats.peak_nodes;
+    row.evaluations = result.stats.evaluations;
+    row.iterations = result.stats.iterations;
+    row.path_json = ToJson(result).dump();
+    row.code_version = version;
+    row.hostname = host;
+    row.cpu = cpu;
+    row.finished_at = UtcNow();
+    std::lock_guard<std::mutex> lock(mutex);
+    try {
+      db.Insert(row);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return false;
+    }
+    ++summary.ran;
+    if (result.status != PlanStatus::kOk) ++summary.not_ok;
+    if (!result.senses_all) ++summary.unsensed;
+    draw(false);
+    return true;
   });
   if (o.progress_bar && total > 0) {
     draw(true);

@@ -167,6 +167,10 @@ base: the values of the other variables (default 0). Other keywords are the link
       .def_readonly("not_ok", &experiments::RunnerSummary::not_ok, "Stopped by a limit or failed.")
       .def_readonly("unsensed", &experiments::RunnerSummary::unsensed,
                     "Results that do not sense every target.")
+      .def_readonly("bounds_ran", &experiments::RunnerSummary::bounds_ran,
+                    "Lower bounds computed (a config with bound:), one per scenario.")
+      .def_readonly("bounds_skipped", &experiments::RunnerSummary::bounds_skipped,
+                    "Lower bounds already in the database.")
       .def_readonly("wall_s", &experiments::RunnerSummary::wall_s)
       .def("__repr__", [](const experiments::RunnerSummary& s) {
         return "RunSummary(listed=" + std::to_string(s.listed) + ", ran=" + std::to_string(s.ran) +

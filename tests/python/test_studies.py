@@ -101,7 +101,8 @@ def test_run_experiment_and_load_runs(tmp_path):
 
 def test_a_config_with_a_bound_gives_every_run_its_gap(tmp_path):
     db = tmp_path / "bound.sqlite"
-    sensepath.run_experiment({**CONFIG, "bound": {"time_limit_s": 1}}, db, jobs=2)
+    summary = sensepath.run_experiment({**CONFIG, "bound": {"time_limit_s": 1}}, db, jobs=2)
+    assert (summary.bounds_ran, summary.bounds_skipped) == (4, 0)
     runs = sensepath.load_runs(db)
     with sqlite3.connect(db) as con:
         best = dict(con.execute("SELECT scenario_hash, max(lower_bound) FROM bounds "

@@ -204,12 +204,14 @@ Table SummaryTable(const std::vector<GroupStats>& groups, const std::string& met
   if (metric == "gap") {  // an excess over a certified bound: its quantiles, and runs unbounded
     t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed", "no_bound",
                 "mean_gap", "median_gap", "p95_gap", "max_gap"};
-    for (const GroupStats& g : groups)
+    for (const GroupStats& g : groups) {
+      auto stat = [&](double v) { return g.stats.n > 0 ? Fmt(v) : std::string("-"); };  // no bound
       t.rows.push_back({g.label, Fixed(g.step_rad, 3), std::to_string(g.targets),
                         std::to_string(g.runs), std::to_string(g.not_ok),
                         std::to_string(g.unsensed), std::to_string(g.no_value),
-                        Fmt(g.stats.mean), Fmt(g.stats.median), Fmt(g.stats.p95),
-                        Fmt(g.stats.max)});
+                        stat(g.stats.mean), stat(g.stats.median), stat(g.stats.p95),
+                        stat(g.stats.max)});
+    }
     return t;
   }
   t.header = {"planner", "step_rad", "targets", "runs", "not_ok", "unsensed",

@@ -320,8 +320,20 @@ TEST_F(ExperimentCli, GapsQuickConfigReportsEachPlannersGapToTheBound) {
   const json first = json::parse(r.out.substr(0, r.out.find('\n')));
   EXPECT_EQ(first["lower_bound"].get<double>(), bound.at(first["scenario_hash"]));
   // Merged into a database of the same runs without bounds, the bounds come along.
+  const std::string plain = Slurp(config);
+  Write("plain.yaml", plain.substr(0, plain.find("bound:")));
+  ASSERT_EQ(Sensepath("experiment plain.yaml --db m.sqlite --jobs 2").code, 0);
+  r = Sensepath("report --db m.sqlite --metric gap --format csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("holds no lower bounds"), std::string::npos) << r.err;
+  for (const auto& row : ParseCsv(r.out)) {
+    EXPECT_EQ(row.at("no_bound"), "3") << r.out;
+    EXPECT_EQ(row.at("mean_gap"), "-") << r.out;
+  }
   ASSERT_EQ(Sensepath("merge m.sqlite g.sqlite").code, 0);
   EXPECT_EQ(ResultsDb((dir_ / "m.sqlite").string()).Bounds().size(), 3u);
+  r = Sensepath("report --db m.sqlite --metric gap --format csv");
+  for (const auto& row : ParseCsv(r.out)) EXPECT_EQ(row.at("no_bound"), "0") << r.out;
 }
 
 TEST_F(ExperimentCli, SigkillDuringTheBoundsThenResumeKeepsEachBoundOnce) {

@@ -80,6 +80,9 @@ Command AddReportCommand(CLI::App& parent) {
               std::cerr << "sensepath: report: " << superseded
                         << " runs left out, superseded by a later run of the same label, scenario, "
                            "step and seed\n";
+            if (a->metric == "gap" && db.BoundCount() == 0)
+              std::cerr << "sensepath: report: '" << a->db
+                        << "' holds no lower bounds, so no gaps (run a config with bound:)\n";
             if (a->runs) {
               std::cout << experiments::RenderRuns(rows, a->format);
               return 0;

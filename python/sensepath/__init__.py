@@ -56,7 +56,9 @@ for _name in __all__:
 
 def load_runs(db: Union[str, os.PathLike], latest: bool = False) -> "pandas.DataFrame":
     """The table ``runs`` of a results database (run_experiment, ``sensepath experiment``) as a
-    pandas DataFrame, one row per run, one column per field (experiments/configs/README.md).
+    pandas DataFrame, one row per run, one column per field (experiments/configs/README.md),
+    then ``lower_bound`` and ``gap`` from the table ``bounds`` (NaN when no bound of the run's
+    scenario is stored; docs/formats.md).
 
     latest: of the runs of one label, scenario, step and seed stored again under another run key
     (other options), keep only the last, as ``sensepath report`` counts them.

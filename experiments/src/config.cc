@@ -196,12 +196,15 @@ std::vector<Scenario> ReadSource(const json& src, const std::string& where,
   return out;
 }
 
-// `bound: {time_limit_s, <TourBoundOptions keys>}`; `{}` asks for the defaults.
+// `bound: {time_limit_s, <TourBoundOptions keys>}`; `{}` or an empty `bound:` asks for the
+// defaults.
 BoundSpec ReadBound(const json& j) {
-  if (!j.is_object()) throw InputError("bound: expected a mapping (time_limit_s and bound options)");
+  if (!j.is_object() && !j.is_null())
+    throw InputError("bound: expected a mapping (time_limit_s and bound options)");
   BoundSpec b;
   b.enabled = true;
-  for (const auto& [key, value] : j.items()) {
+  const json given = j.is_null() ? json::object() : j;
+  for (const auto& [key, value] : given.items()) {
     if (key == "time_limit_s") {
       b.time_limit_s = Number(value, "bound.time_limit_s");
       if (b.time_limit_s < 0) throw InputError("bound.time_limit_s: must be non-negative (0 = none)");

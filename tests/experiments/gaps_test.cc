@@ -343,6 +343,8 @@ TEST_F(Gaps, BadBoundSectionsNameTheField) {
   EXPECT_NE(ErrorOf(j).find("bound.time_limit_s"), std::string::npos) << ErrorOf(j);
   j["bound"] = {{"arc_pieces", 0}};
   EXPECT_NE(ErrorOf(j).find("arc_pieces"), std::string::npos) << ErrorOf(j);
+  j["bound"] = nullptr;  // YAML's `bound:` with nothing after it
+  EXPECT_TRUE(Parse(j).bound.enabled);
   j["bound"] = json::object();
   const ExperimentConfig c = Parse(j);
   EXPECT_TRUE(c.bound.enabled);

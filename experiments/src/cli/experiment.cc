@@ -72,11 +72,13 @@ Command AddExperimentCommand(CLI::App& parent) {
                                    experiments::EffectiveMemoryLimitMb(config, o.jobs)},
                                   {"skipped_planners", config.skipped_planners},
                                   {"runs", runs.size()}};
-              j["bound"] = config.bound.enabled
-                               ? nlohmann::json{{"time_limit_s", config.bound.time_limit_s},
-                                                {"options", nlohmann::json::parse(config.bound.all_options)},
-                                                {"scenarios", experiments::ExpandBounds(config, o.shard_k, o.shard_n).size()}}
-                               : nlohmann::json();
+              if (config.bound.enabled)  // options as given, as the planners' below
+                j["bound"] = {{"time_limit_s", config.bound.time_limit_s},
+                              {"options", config.bound.options},
+                              {"scenarios",
+                               experiments::ExpandBounds(config, o.shard_k, o.shard_n).size()}};
+              else
+                j["bound"] = nullptr;
               nlohmann::json planners = nlohmann::json::array();
               for (const auto& p : config.planners)
                 planners.push_back({{"name", p.name}, {"label", p.label}, {"options", p.options}});

@@ -90,6 +90,14 @@ void Scenario::Validate() const {
                      "meaningful angle in floating point)");
   if (!std::isfinite(vehicle.turn_radius) || vehicle.turn_radius <= 0.0)
     throw InputError(where + ": vehicle.turn_radius must be positive");
+  const double far = kMaxAbsCoordinateRt * vehicle.turn_radius;
+  auto beyond = [far](const Eigen::Vector2d& p) { return !(std::abs(p.x()) <= far && std::abs(p.y()) <= far); };
+  if (beyond(start.position()))
+    throw InputError(where + ": vehicle position must be within 1e9 turning radii of the origin");
+  for (size_t i = 0; i < targets.size(); ++i)
+    if (targets[i].allFinite() && beyond(targets[i]))
+      throw InputError(where + ": targets[" + std::to_string(i) +
+                       "] must be within 1e9 turning radii of the origin");
   if (!std::isfinite(vehicle.speed) || vehicle.speed <= 0.0)
     throw InputError(where + ": vehicle.speed must be positive");
   if (targets.empty()) throw InputError(where + ": no targets");

@@ -9,6 +9,7 @@
 #include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
 #include "sensepath/core/options.h"
+#include "sensepath/core/pose.h"
 
 namespace sensepath::experiments {
 
@@ -35,6 +36,9 @@ std::array<double, 7> ParseDubinsLine(const std::string& line, int number) {
     throw InputError(where + "expected 7 comma-separated numbers x0,y0,h0,x1,y1,h1,rho, got " +
                      (v.size() > 7 ? std::string("more") : std::to_string(v.size())));
   if (!(v[6] > 0.0)) throw InputError(where + "rho must be positive");
+  for (int k : {0, 1, 3, 4})
+    if (!(std::abs(v[k]) <= kMaxAbsCoordinateRt * v[6]))
+      throw InputError(where + "coordinates must be within 1e9 turning radii (rho) of the origin");
   return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
 }
 

@@ -48,6 +48,10 @@ TEST_F(DubinsCli, AllWritesSixLengths) {
 TEST_F(DubinsCli, AbsurdHeadingsAndBinaryGarbageAreRefusedPrintably) {
   ExpectOneLineError(Sensepath("dubins", "0,0,1e16,1,1,1,1700\n"), "h0 must be within +-1e6 rad");
   ExpectOneLineError(Sensepath("dubins", "0,0,0,1,1,-1e308,1700\n"), "h1 must be within +-1e6 rad");
+  // 1e291 turning radii apart: the squared distance overflowed and the length was infinite.
+  ExpectOneLineError(Sensepath("dubins", "0,0,6.283185307179586,1e-9,0,0,1e-300\n"),
+                     "coordinates must be within 1e9 turning radii");
+  EXPECT_EQ(Sensepath("dubins", "0,0,0,1.7e12,0,0,1700\n").code, 0) << "1e9 turning radii is still fine";
   const CliRun r = Sensepath("dubins", std::string("0,0,\x01\x1b[31m\xff", 11) + ",1,1,1,1700\n");
   ExpectOneLineError(r, "line 1");
   EXPECT_NE(r.err.find("\\x01\\x1B[31m\\xFF"), std::string::npos) << r.err;

@@ -59,6 +59,9 @@ TEST_F(NewUser, AbsurdNumbersAreRefusedAtInput) {
     for (const char* planner : {"potential-single", "optimal", "dubins-bracket"})
       ExpectOneLineError(std::string("plan --planner ") + planner + " --scenario " + f,
                          "vehicle.heading must be within +-1e6 rad");
+  Write("far.json", R"({"vehicle": {"x": 0, "y": 0, "heading": 0, "turn_radius": 1e-300}, "targets": [[1, 2]]})");
+  ExpectOneLineError("plan --planner potential-single --scenario far.json",
+                     "targets[0] must be within 1e9 turning radii of the origin");
   Write("h5.json", R"({"vehicle": {"x": 0, "y": 0, "heading": 100000.5}, "targets": [[1500, 800]]})");
   EXPECT_EQ(Sensepath("plan --planner potential-single --scenario h5.json").code, 0)
       << "a large but meaningful heading is planned";

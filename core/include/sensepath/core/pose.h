@@ -6,6 +6,13 @@
 
 namespace sensepath {
 
+/// Largest coordinate magnitude accepted as input, in turning radii. A double resolves a
+/// position of magnitude m to m * 2.2e-16, so up to 1e9 turning radii a pose is known to better
+/// than the Dubins kernel's stated resolution (1e-6 turning radii, dubins_path.h); far beyond,
+/// squared distances in turning radii overflow and lengths become infinite. Readers refuse
+/// larger coordinates rather than plan with positions that mean nothing.
+inline constexpr double kMaxAbsCoordinateRt = 1e9;
+
 /// The rotation of §3.1.3 from a world offset (dx, dy) to the body frame of a vehicle whose
 /// heading has cosine c and sine s (x forward along track, y to the left). The one
 /// implementation: Pose::ToBody and the discrete tree's frames call it.

@@ -12,7 +12,7 @@ target_link_libraries(sensepath_test_support PUBLIC sensepath::dubins)
 sensepath_add_test(core_test
   SOURCES core/angle_test.cc core/footprint_test.cc core/path_test.cc core/sense_test.cc
           core/scenario_test.cc core/options_test.cc core/plan_result_test.cc
-          core/formats_test.cc core/disk_sense_test.cc core/verify_test.cc
+          core/formats_test.cc core/disk_sense_test.cc core/verify_test.cc core/unit_frame_test.cc
   LIBS sensepath::core sensepath_test_support)
 # The format tests read files of the source tree (tests/data, a committed scenario set).
 target_compile_definitions(core_test PRIVATE SENSEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 #include "sensepath/dubins/headings.h"
 
+#include "sensepath/core/unit_frame.h"
 #include "sensepath/dubins/dubins_string.h"
 
 namespace sensepath::dubins {
@@ -9,11 +10,15 @@ namespace {
 class HeadingParameterization : public search::Parameterization {
  public:
   HeadingParameterization(const Scenario& scenario, bool reduced)
-      : problem_(StringProblem::From(scenario)), reduced_(reduced && problem_.size() >= 2) {}
+      : frame_(scenario),
+        problem_(StringProblem::From(frame_.ToUnit(scenario))),
+        reduced_(reduced && problem_.size() >= 2) {}
 
   int targets() const override { return problem_.size(); }
   int dim() const override { return reduced_ ? 1 : problem_.size() - 1; }
   std::string variables() const override { return reduced_ ? "psi1" : "headings"; }
+  double origin() const override { return problem_.start.heading; }
+  double length_unit() const override { return frame_.unit(); }
 
   search::Objective For(const std::vector<int>& order) const override {
     // The objective holds its own copy of the problem: it may outlive this object.
@@ -27,7 +32,7 @@ class HeadingParameterization : public search::Parameterization {
             }};
   }
   Path PathAt(const std::vector<int>& order, const std::vector<double>& x) const override {
-    return reduced_ ? ReducedStringPath(problem_, order, x[0]) : StringPath(problem_, order, x);
+    return frame_.FromUnit(reduced_ ? ReducedStringPath(problem_, order, x[0]) : StringPath(problem_, order, x));
   }
   nlohmann::json Describe(const std::vector<int>& order, const std::vector<double>& x) const override {
     if (!reduced_) return nlohmann::json::object();
@@ -35,6 +40,7 @@ class HeadingParameterization : public search::Parameterization {
   }
 
  private:
+  UnitFrame frame_;
   StringProblem problem_;
   bool reduced_;
 };

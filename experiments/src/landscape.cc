@@ -45,8 +45,10 @@ search::Landscape ComputeLandscape(const Scenario& scenario, const LandscapeRequ
   std::vector<double> base = r.base.empty() ? std::vector<double>(dim, 0.0) : r.base;
   if (static_cast<int>(base.size()) != dim)
     throw InputError("--base needs " + std::to_string(dim) + " values");
-  return search::EvaluateLandscape(p->For(order), base, r.dim0, r.points, r.dim1,
-                                   r.dim1 >= 0 ? r.points : 0, 0.0, kTwoPi);
+  search::Landscape l = search::EvaluateLandscape(p->For(order), base, r.dim0, r.points, r.dim1,
+                                                  r.dim1 >= 0 ? r.points : 0, 0.0, kTwoPi);
+  for (double& v : l.values) v *= p->length_unit();  // in the scenario's unit
+  return l;
 }
 
 Roughness MeasureRoughness(const search::Landscape& l, double turn_radius, double jump_rt_per_rad) {

@@ -27,7 +27,8 @@ OffsetRange OffsetRangeAt(const Footprint& f, double standoff) {
   }
   if (y_lo > y_hi + 1e-9)
     throw InputError("standoff " + std::to_string(standoff) + " lies outside the footprint");
-  return {y_lo, std::max(y_lo, y_hi)};
+  const double inset = kEdgeInset * std::max(0.0, y_hi - y_lo);
+  return {y_lo + inset, std::max(y_lo, y_hi) - inset};
 }
 
 std::vector<SensorPoint> SensorPoints(const Footprint& f, double standoff, const std::string& mode) {

@@ -1,8 +1,11 @@
 #include "sensepath/linkage/planners.h"
 
 #include <cmath>
+#include <cstdio>
 
+#include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
+#include "sensepath/core/unit_frame.h"
 
 namespace sensepath::linkage {
 
@@ -45,11 +48,18 @@ namespace {
 
 class LinkageParameterization : public search::Parameterization {
  public:
-  explicit LinkageParameterization(LinkageProblem problem) : problem_(std::move(problem)) {}
+  // `problem` is in turning radii about the start (core/unit_frame.h), `frame` maps back.
+  LinkageParameterization(LinkageProblem problem, UnitFrame frame)
+      : problem_(std::move(problem)), frame_(std::move(frame)) {}
 
   int targets() const override { return problem_.size(); }
   int dim() const override { return problem_.dim(); }
   std::string variables() const override { return problem_.free_offset ? "phi1_theta" : "phi1"; }
+  double length_unit() const override { return frame_.unit(); }
+  // phi1 = 0 flies straight on, and the shortest strings often turn little: centred there, the
+  // searches' box holds them inside rather than at its seam (where DIRECT, which does not know
+  // the box is periodic, converges slowly). theta (a free offset) is centred at offset zero.
+  double origin() const override { return -kPi; }
   search::Objective For(const std::vector<int>& order) const override {
     // The objective holds its own copy of the problem: it may outlive this object.
     return {[p = problem_, order](const std::vector<double>& x) {
@@ -57,28 +67,39 @@ class LinkageParameterization : public search::Parameterization {
     }, {}};
   }
   Path PathAt(const std::vector<int>& order, const std::vector<double>& x) const override {
-    return BuildLinkageString(problem_, order, x).ToPath(problem_.start, problem_.turn_radius);
+    return frame_.FromUnit(BuildLinkageString(problem_, order, x).ToPath(problem_.start, problem_.turn_radius));
   }
   nlohmann::json Describe(const std::vector<int>& order, const std::vector<double>& x) const override {
     const LinkageString s = BuildLinkageString(problem_, order, x);
     nlohmann::json segs = nlohmann::json::array();
+    const double u = frame_.unit();
     for (const auto& seg : s.segments)
       segs.push_back({{"second_turn", seg.second_turn > 0 ? "R" : "L"},
-                      {"offset", seg.sensor.offset},
+                      {"offset", seg.sensor.offset * u},
                       {"lengthened", seg.lengthened},
-                      {"l", {seg.l1, seg.l2, seg.l3, seg.l4}}});
+                      {"l", {seg.l1 * u, seg.l2 * u, seg.l3 * u, seg.l4 * u}}});
     return nlohmann::json{{"segments", segs}};
   }
 
  private:
   LinkageProblem problem_;
+  UnitFrame frame_;
 };
 
 }  // namespace
 
 std::unique_ptr<search::Parameterization> Linkage::Make(const Options& options,
                                                         const Scenario& scenario) {
-  return std::make_unique<LinkageParameterization>(options.Problem(scenario));
+  // The geometry in turning radii: the standoff and a numeric offset are lengths too.
+  const UnitFrame frame(scenario);
+  GeometryOptions unit = options;
+  unit.standoff = options.standoff / frame.unit();
+  if (const std::optional<double> d = ParseNumber(options.offset)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", *d / frame.unit());
+    unit.offset = text;
+  }
+  return std::make_unique<LinkageParameterization>(unit.Problem(frame.ToUnit(scenario)), frame);
 }
 
 }  // namespace sensepath::linkage

@@ -7,8 +7,8 @@
 
 namespace sensepath::search {
 
-SearchBounds SearchBounds::Angles(int d) {
-  return {std::vector<double>(d, 0.0), std::vector<double>(d, kTwoPi), true};
+SearchBounds SearchBounds::Angles(int d, double origin) {
+  return {std::vector<double>(d, origin), std::vector<double>(d, origin + kTwoPi), true};
 }
 
 Evaluator::Evaluator(Objective f, SearchBounds bounds, int64_t max_evaluations, Budget* budget,
@@ -48,7 +48,8 @@ void Evaluator::Record(const std::vector<double>& x, double v) {
   ++evaluations_;
   if (trace_) {
     std::vector<double> row{tag_};
-    row.insert(row.end(), x.begin(), x.end());
+    // Periodic coordinates are angles: recorded in [0, 2 pi), the axes of a landscape.
+    for (double xi : x) row.push_back(bounds_.periodic ? WrapTwoPi(xi) : xi);
     row.push_back(v);
     trace_->push_back(std::move(row));
   }

@@ -20,8 +20,8 @@ using ::Ipopt::Number;
 
 class ObjectiveNlp : public ::Ipopt::TNLP {
  public:
-  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start)
-      : eval_(eval), fd_step_(fd_step), start_(std::move(start)) {}
+  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start, double scale)
+      : eval_(eval), fd_step_(fd_step), start_(std::move(start)), scale_(scale) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -54,6 +54,17 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
     return eval_.Gradient(std::vector<double>(x, x + n), fd_step_, grad);
   }
+  // The objective divided by a length of its own (the best value so far), so that Ipopt sees
+  // the same problem in any unit: its default gradient-based scaling acts only on gradients
+  // above 100, in whatever unit the lengths are, and so converged differently in feet and in
+  // turning radii.
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index, Number*,
+                              bool& use_g_scaling, Index, Number*) override {
+    obj_scaling = 1.0 / scale_;
+    use_x_scaling = false;
+    use_g_scaling = false;
+    return true;
+  }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
     return true;
@@ -66,6 +77,7 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   Evaluator& eval_;
   double fd_step_;
   std::vector<double> start_;
+  double scale_;
 };
 
 const char* StatusName(::Ipopt::ApplicationReturnStatus s) {
@@ -122,9 +134,11 @@ SearchReport IpoptFrom(const Ipopt::Options& o, Evaluator& eval, const std::vect
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetNumericValue("tol", o.tol);
+  app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   ::Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == ::Ipopt::Solve_Succeeded) {
-    ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start));
+    ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start),
+                                                       std::isfinite(eval.best_f()) && eval.best_f() > 0.0 ? eval.best_f() : 1.0);
     status = app->OptimizeTNLP(nlp);
     if (::Ipopt::IsValid(app->Statistics())) report.iterations = app->Statistics()->IterationCount();
   }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "sensepath/core/angle.h"
+
 namespace sensepath::search {
 
 PlanResult SearchOrders(const Parameterization& p, OrderSequence orders,
@@ -24,7 +26,7 @@ PlanResult SearchOrders(const Parameterization& p, OrderSequence orders,
       result.status = PlanStatus::kTimeLimit;
       break;
     }
-    Evaluator eval(p.For(order), SearchBounds::Angles(p.dim()), 0, &budget,
+    Evaluator eval(p.For(order), SearchBounds::Angles(p.dim(), p.origin()), 0, &budget,
                    options.record_trace ? &result.trace : nullptr, static_cast<double>(searched));
     // Without a time limit a grid that cannot finish is refused; with one, any grid runs
     // until the time is up.
@@ -54,12 +56,15 @@ PlanResult SearchOrders(const Parameterization& p, OrderSequence orders,
     result.status = PlanStatus::kEvaluationLimit;
     result.message = limit_message + " (in " + std::to_string(limited) + " of " + total + " orders)";
   }
+  const double unit = p.length_unit();
+  for (auto& row : result.trace) row.back() *= unit;
   if (best_order.empty()) return result;
   result.path = p.PathAt(best_order, best_x);
+  for (double& x : best_x) x = WrapTwoPi(x);  // reported in [0, 2 pi), whatever the origin
   const std::string variables = p.variables();
   result.details = {{"order", best_order},
                     {variables, best_x},
-                    {"string_length", best},
+                    {"string_length", best * unit},
                     {"orders_searched", searched},
                     {"free_variables", p.dim()},
                     {"method", best_method}};

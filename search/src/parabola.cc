@@ -72,13 +72,13 @@ SearchReport Parabola::Run(const Options& o, Evaluator& eval, uint64_t) {
   double h = CoarseGrid(eval, o.initial_step_deg);
   const double x_tol = Radians(o.x_tol_deg);
   int sweeps = 0;
-  bool converged = false;  // the method's own test: a sweep improved f by less than kFTol
+  bool converged = false;  // the method's own test: a sweep improved f by less than kFTol of f
   while (!eval.stopped() && sweeps < o.max_sweeps) {
     const double before = eval.best_f();
     for (int i = 0; i < eval.dim() && !eval.stopped(); ++i)
       report.iterations += ParabolaLine(eval, i, h, x_tol, o.max_iterations);
     ++sweeps;
-    if (before - eval.best_f() < kFTol) {
+    if (before - eval.best_f() < kFTol * std::abs(eval.best_f())) {
       converged = true;
       break;
     }
@@ -87,7 +87,7 @@ SearchReport Parabola::Run(const Options& o, Evaluator& eval, uint64_t) {
   if (!eval.stopped() && !converged) {
     report.status = PlanStatus::kEvaluationLimit;
     report.message = "max_sweeps (" + std::to_string(o.max_sweeps) +
-                     ") reached before a sweep improved the length by less than 1e-9";
+                     ") reached before a sweep improved the length by less than 1e-9 of it";
   }
   report.details = {{"sweeps", sweeps}, {"parabola_steps", report.iterations}};
   return report;

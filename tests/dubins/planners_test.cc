@@ -208,17 +208,24 @@ TEST(DubinsLandscape, OneAndTwoDimensionalGrids) {
   using search::EvaluateLandscape;
   using search::Landscape;
   const StringProblem problem = StringProblem::From(s);
-  const search::Objective f = Headings::Make({}, s)->For({0, 1, 2});
-  auto length = [&](double a, double b) { return StringLength(problem, {0, 1, 2}, {a, b}); };
+  const auto param = Headings::Make({}, s);
+  // The objective is in turning radii (the unit frame rounds positions to 2^-32 of them, so it
+  // agrees with the string in feet to about 1e-10 relative).
+  ASSERT_EQ(param->length_unit(), s.vehicle.turn_radius);
+  const search::Objective f = param->For({0, 1, 2});
+  auto length = [&](double a, double b) {
+    return StringLength(problem, {0, 1, 2}, {a, b}) / s.vehicle.turn_radius;
+  };
   const Landscape one = EvaluateLandscape(f, {0.0, 1.0}, 0, 90, -1, 0, 0.0, kTwoPi);
   ASSERT_EQ(one.values.size(), 90u);
-  EXPECT_NEAR(one.value(10), length(one.axis0[10], 1.0), 1e-12);
+  EXPECT_NEAR(one.value(10), length(one.axis0[10], 1.0), 1e-9 * one.value(10));
   const Landscape two = EvaluateLandscape(f, {0.0, 0.0}, 0, 30, 1, 20, 0.0, kTwoPi);
   ASSERT_EQ(two.values.size(), 600u);
-  EXPECT_NEAR(two.value(7, 11), length(two.axis0[7], two.axis1[11]), 1e-12);
+  EXPECT_NEAR(two.value(7, 11), length(two.axis0[7], two.axis1[11]), 1e-9 * two.value(7, 11));
   // The reduced objective (Fig. 2.6) is one-dimensional.
   const search::Objective g = FirstHeading::Make({}, s)->For({0, 1, 2});
-  const Landscape red = EvaluateLandscape(g, {0.0}, 0, 360, -1, 0, 0.0, kTwoPi);
+  Landscape red = EvaluateLandscape(g, {0.0}, 0, 360, -1, 0, 0.0, kTwoPi);
+  for (double& v : red.values) v *= s.vehicle.turn_radius;
   // No string is shorter than the polyline from the start through the targets in its order.
   const double polyline = (s.targets[0] - s.start.position()).norm() +
                           (s.targets[1] - s.targets[0]).norm() + (s.targets[2] - s.targets[1]).norm();

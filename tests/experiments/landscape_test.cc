@@ -42,7 +42,9 @@ TEST(Landscape, LinkageGridMatchesTheObjective) {
   p.targets = s.targets;
   p.turn_radius = 1700;
   p.sensors = linkage::SensorPoints(s.sensor, 0, "both");
-  EXPECT_NEAR(l.value(3, 7), linkage::LinkageStringLength(p, {0, 1}, {l.axis0[3], l.axis1[7]}), 1e-9);
+  // Planned in turning radii (positions rounded to 2^-32 of them): equal to about 1e-10 relative.
+  EXPECT_NEAR(l.value(3, 7), linkage::LinkageStringLength(p, {0, 1}, {l.axis0[3], l.axis1[7]}),
+              1e-9 * l.value(3, 7));
   EXPECT_EQ(LandscapeDimension(s, "dubins"), 1);
   EXPECT_EQ(LandscapeDimension(s, "linkage"), 2);
   // A free offset adds one variable per segment; sweep the offset angle of segment two.
@@ -58,7 +60,7 @@ TEST(Landscape, LinkageGridMatchesTheObjective) {
   for (int i = 0; i < 12; ++i)
     EXPECT_NEAR(lf.values[i],
                 linkage::LinkageStringLength(p, {0, 1}, {l.axis0[3], l.axis1[7], 0.5 * kPi, lf.axis0[i]}),
-                1e-9);
+                1e-9 * lf.values[i]);
   r.param = "dubins";
   r.dim1 = 1;  // dubins has a single free heading with two targets
   EXPECT_THROW(ComputeLandscape(s, r), InputError);

@@ -135,16 +135,18 @@ TEST(LinkageSegment, BreakageFixKeepsLengthFiniteAndPathFlyableAcrossTheSwitch) 
 TEST(SensorPoints, FromTheFootprint) {
   const auto both = SensorPoints(Footprint::Thesis(), 0.0, "both");
   ASSERT_EQ(both.size(), 2u);
-  EXPECT_NEAR(both[0].offset, 1000, 1e-9);
-  EXPECT_NEAR(both[1].offset, -1000, 1e-9);
+  // The footprint's edge, kept kEdgeInset of the width (2000 ft) inside.
+  EXPECT_NEAR(both[0].offset, 1000 - 2000 * kEdgeInset, 1e-9);
+  EXPECT_NEAR(both[1].offset, -1000 + 2000 * kEdgeInset, 1e-9);
+  EXPECT_LT(both[0].offset, 1000);
   EXPECT_NEAR(SensorPoints(Footprint::Thesis(), 100, "250")[0].offset, 250, 0);
   EXPECT_THROW(SensorPoints(Footprint::Thesis(), 500, "both"), InputError);
   EXPECT_THROW(SensorPoints(Footprint::Thesis(), 0, "1500"), InputError);
   EXPECT_THROW(SensorPoints(Footprint::Thesis(), 0, "sideways"), InputError);
   const Footprint tri = Footprint::Polygon({{0, 0}, {1000, -500}, {1000, 500}});
   const auto pts = SensorPoints(tri, 500, "both");
-  EXPECT_NEAR(pts[0].offset, 250, 1e-9);
-  EXPECT_NEAR(pts[1].offset, -250, 1e-9);
+  EXPECT_NEAR(pts[0].offset, 250 - 500 * kEdgeInset, 1e-9);
+  EXPECT_NEAR(pts[1].offset, -250 + 500 * kEdgeInset, 1e-9);
 }
 
 TEST(LinkageString, SegmentsChainAndEverySensorPointIsSensed) {

@@ -43,12 +43,13 @@ TEST(LinkagePlanners, GridIsNeverLongerThanItsOwnPointsAndCountsStrings) {
   for (const Scenario& s : testing::ThesisScenarios(2, 10, 5)) {
     const PlanResult r = global->Plan(s);
     EXPECT_EQ(r.stats.evaluations, 2 * 18 * 18);  // n! p^n
-    // Every grid point of every order is no shorter than the result.
+    // Every grid point of every order is no shorter than the result (the planner works in
+    // turning radii, positions rounded to 2^-32 of them: equal to about 1e-10 relative).
     LinkageProblem p = GeometryOptions{}.Problem(s);
     for (const std::vector<int>& order : {std::vector<int>{0, 1}, std::vector<int>{1, 0}})
       for (int i = 0; i < 18; ++i)
         for (int j = 0; j < 18; ++j)
-          EXPECT_GE(LinkageStringLength(p, order, {Radians(20.0 * i), Radians(20.0 * j)}) + 1e-6,
+          EXPECT_GE(LinkageStringLength(p, order, {Radians(20.0 * i), Radians(20.0 * j)}) * (1 + 1e-9),
                     r.details["string_length"].get<double>());
   }
 }

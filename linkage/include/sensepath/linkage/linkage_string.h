@@ -26,10 +26,14 @@ std::vector<SensorPoint> SensorPoints(const Footprint& footprint, double standof
                                       const std::string& mode);
 
 /// The offsets [lo, hi] the footprint allows at `standoff` (its extent along the line x =
-/// standoff of the body frame). Throws InputError when the standoff lies outside the footprint.
+/// standoff of the body frame), pulled kEdgeInset of its width inside: a string that puts the
+/// target exactly on the footprint's edge senses it only up to rounding (and the planners' unit
+/// frame moves positions by up to 2^-33 turning radii, core/unit_frame.h), so the edge is kept
+/// 1e-8 of the width away. Throws InputError when the standoff lies outside the footprint.
 struct OffsetRange {
   double lo = 0.0, hi = 0.0;
 };
+inline constexpr double kEdgeInset = 1e-8;
 OffsetRange OffsetRangeAt(const Footprint& footprint, double standoff);
 
 BreakageFix BreakageFixFromString(const std::string& name);  // "lengthen" | "other_turn"

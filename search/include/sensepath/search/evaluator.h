@@ -31,8 +31,8 @@ struct SearchBounds {
   std::vector<double> lower, upper;
   bool periodic = true;
   int dim() const { return static_cast<int>(lower.size()); }
-  /// d angles in [0, 2*pi), periodic.
-  static SearchBounds Angles(int d);
+  /// d angles in [origin, origin + 2*pi), periodic.
+  static SearchBounds Angles(int d, double origin = 0.0);
 };
 
 /// The most points the grids of one search without a time limit may evaluate, over all the

@@ -21,7 +21,8 @@ struct Parabola {
     void Declare(OptionSet& set);
     bool IsValid(std::string* error) const { return true; }
   };
-  /// A sweep that improves f by less than this has converged (f's own unit).
+  /// A sweep that improves f by less than this fraction of f has converged (relative, so that
+  /// the test is the same in any length unit).
   static constexpr double kFTol = 1e-9;
   static SearchReport Run(const Options& options, Evaluator& eval, uint64_t seed);
 };

@@ -36,6 +36,16 @@ class Parameterization {
   virtual Objective For(const std::vector<int>& order) const = 0;
   /// The path of the string at x.
   virtual Path PathAt(const std::vector<int>& order, const std::vector<double>& x) const = 0;
+  /// Where every method's grids start: angles from an origin that turns with the scenario (the
+  /// start heading, for headings), so that a rotated scenario is searched at the same points
+  /// relative to its start and gives the same path, turned. Default: [0, 2 pi).
+  virtual double origin() const { return 0.0; }
+  /// The objective's lengths are in this unit of the scenario's: the built-in parameterizations
+  /// work in turning radii (core/unit_frame.h), so that the searches compare the same numbers
+  /// whatever the scenario's unit, and their unit is the turn radius. Reported lengths (the
+  /// plan's string_length, traces, landscapes) are multiplied by it; PathAt is in the
+  /// scenario's own frame.
+  virtual double length_unit() const { return 1.0; }
   /// Extra details of the winning point (merged into the plan's details).
   virtual nlohmann::json Describe(const std::vector<int>& order, const std::vector<double>& x) const {
     return nlohmann::json::object();

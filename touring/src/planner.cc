@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/core/unit_frame.h"
+#include "sensepath/discrete/optimal.h"
 #include "sensepath/dubins/dubins_path.h"
 #include "sensepath/touring/problem.h"
 #include "sensepath/touring/sample_graph.h"
@@ -29,6 +32,9 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
   set.Add("inset", &inset, "boundary samples lie this fraction of the set's size inside it", 0.0, 1e-3);
+  set.Add("tree_seed", &tree_seed,
+          "open paths: seed with where the exact tree search's path (optimal, at the run's step) senses each target");
+  set.Add("tree_seed_time_s", &tree_seed_time_s, "most wall time of the seed's tree search (s; at most a quarter of the time limit)", 0.0, 3600.0);
 }
 
 bool TouringOptions::IsValid(std::string* error) const { return true; }
@@ -42,7 +48,7 @@ std::vector<Sample> BaseSamples(const Problem& problem, int headings, int positi
   for (int i = 0; i < problem.size(); ++i) {
     if (problem.start_senses(i)) samples.push_back({i, problem.start().heading, 0.0, true, problem.start()});
     for (int h = 0; h < headings; ++h) {
-      const double psi = kTwoPi * h / headings;
+      const double psi = problem.reference_heading() + kTwoPi * h / headings;
       for (double u : problem.BoundaryPositions(i, positions))
         samples.push_back({i, psi, u, false, problem.Configuration(i, psi, u)});
     }
@@ -58,6 +64,30 @@ void AddProbes(const Problem& problem, const Pose& from, int count, const std::v
     const double u = problem.BoundaryParameter(i, q);
     samples->push_back({i, q.heading, u, false, problem.Configuration(i, q.heading, u)});
   }
+}
+
+// The seed of an open path: where the path of the exact tree search (at the run's step) first
+// senses each target, a little past it (1e-6 turning radii) so that rounding in the Dubins legs
+// that end there cannot leave the target unsensed. Empty when the tree search serves no such
+// path in its time.
+std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
+  if (!(time_s > 0.0)) return {};
+  const discrete::OptimalPlanner tree("optimal", discrete::OptimalOptions{});
+  PlanOptions seed = options;
+  seed.time_limit_s = time_s;
+  seed.record_trace = false;
+  const PlanResult r = tree.Plan(problem.scenario(), seed);
+  if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) return {};
+  std::vector<Sample> samples;
+  for (const Visit& v : r.visits) {
+    if (problem.start_senses(v.target)) {
+      samples.push_back({v.target, problem.start().heading, 0.0, true, problem.start()});
+      continue;
+    }
+    const Pose q = r.path.PoseAt(std::min(r.path.length(), v.s + 1e-6 * problem.rho()));
+    samples.push_back({v.target, q.heading, problem.BoundaryParameter(v.target, q), false, q});
+  }
+  return samples;
 }
 
 // Nearest-neighbour order over the target positions, from the start (or target 0).
@@ -144,10 +174,12 @@ Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
 
 PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
                                   Budget& budget) const {
-  const Problem problem = Problem::FromScenario(scenario, options_.inset);
+  // Planned in turning radii about the start (core/unit_frame.h): the same problem in any unit.
+  const UnitFrame frame(scenario);
+  const Problem problem = Problem::FromScenario(frame.ToUnit(scenario), options_.inset);
   const int n = problem.size();
   PlanResult result;
-  result.path = Path(scenario.start, problem.rho());
+  result.path = Path(scenario.start, scenario.vehicle.turn_radius);
 
   int headings = options_.headings, positions = options_.positions;
   const double base = static_cast<double>(n) * headings * positions;
@@ -170,7 +202,28 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   }
   // Later rounds add the refined visits and their probes, up to twice max_samples in all.
   const int64_t most = std::max<int64_t>(2 * options_.max_samples, static_cast<int64_t>(samples.size()));
-  SampleGraph graph(problem, std::move(samples));
+  // A coarse share of the samples (every stride-th of each set) is costed first and gives a
+  // route at once, so that a time limit falling while the rest is costed still has a path.
+  const size_t stride = std::max<size_t>(1, samples.size() / (16 * static_cast<size_t>(n)));
+  std::vector<Sample> coarse, rest;
+  std::vector<size_t> seen(n, 0);
+  for (Sample& s : samples) (seen[s.target]++ % stride == 0 ? coarse : rest).push_back(std::move(s));
+  const std::vector<Sample> seed =
+      problem.ends() == Ends::kOpen && options_.tree_seed ? TreeSeed(problem, options, std::min(options_.tree_seed_time_s, 0.25 * (options.time_limit_s - budget.elapsed_s())))
+                                                          : std::vector<Sample>{};
+  const int seed_first = static_cast<int>(coarse.size());
+  coarse.insert(coarse.end(), seed.begin(), seed.end());
+  SampleGraph graph(problem, coarse);
+  Route best = BestSamples(graph, GreedyOrder(problem.scenario()));
+  double seed_length = std::numeric_limits<double>::quiet_NaN();
+  if (!seed.empty()) {
+    Route route;
+    for (int k = 0; k < static_cast<int>(seed.size()); ++k) route.samples.push_back(seed_first + k);
+    route.length = seed_length = graph.Length(route.samples);
+    if (route.length < best.length) best = route;
+  }
+  budget.MarkBest();
+  bool time_up = graph.Extend(rest, &budget) < 0;
   // The exact programme while it fits; each round asks again, as the samples grow.
   auto fits = [&] {
     return ExactOperations(graph) <= options_.exact_max_operations && n <= 24 &&
@@ -179,16 +232,14 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   const bool exact = fits();
 
   std::mt19937_64 rng(options.seed);
-  Route best = BestSamples(graph, GreedyOrder(scenario));
   std::vector<Sample> visits;
   for (int s : best.samples) visits.push_back(graph.sample(s));
   double length = best.length;
-  budget.MarkBest();
 
   LnsReport lns;
   int64_t refinement_steps = 0;
   int rounds = 0;
-  bool time_up = false, converged = false, memory_up = false;
+  bool converged = false, memory_up = false;
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
@@ -207,6 +258,17 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     Refined refined = Refine(problem, visits, length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
                              options_.min_step_rad, options_.tolerance, budget);
     refinement_steps += refined.steps;
+    // The first round refines the tree's route too: the refinement is a local search, and the
+    // two often lie in different basins.
+    if (rounds == 1 && !seed.empty() && !refined.time_up) {
+      std::vector<Sample> from_seed(seed.begin(), seed.end());
+      Refined other = Refine(problem, from_seed, seed_length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
+                             options_.min_step_rad, options_.tolerance, budget);
+      refinement_steps += other.steps;
+      const bool other_time_up = other.time_up;
+      if (other.length < refined.length) refined = std::move(other);
+      refined.time_up = refined.time_up || other_time_up;
+    }
     time_up = refined.time_up;
     visits = refined.visits;
     length = refined.length;
@@ -227,13 +289,17 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       memory_up = true;
       break;
     }
-    const int first = graph.Extend(added);
+    const int first = graph.Extend(added, &budget);
+    if (first < 0) {
+      time_up = true;
+      break;
+    }
     best.samples.clear();
     for (int k = 0; k < n; ++k) best.samples.push_back(first + k);
     best.length = graph.Length(best.samples);
   }
 
-  result.path = FlyRoute(problem, visits);
+  result.path = frame.FromUnit(FlyRoute(problem, visits));
   result.status = time_up     ? PlanStatus::kTimeLimit
                   : memory_up ? PlanStatus::kMemoryLimit
                   : converged ? PlanStatus::kOk
@@ -245,7 +311,8 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   nlohmann::json configurations = nlohmann::json::array();
   std::vector<int> order;
   for (const Sample& v : visits) {
-    configurations.push_back({v.pose.x, v.pose.y, v.pose.heading});
+    const Pose q = frame.FromUnit(v.pose);
+    configurations.push_back({q.x, q.y, q.heading});
     order.push_back(v.target);
   }
   result.details = {{"method", exact ? "exact" : "lns"},
@@ -255,6 +322,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"rounds", rounds},
                     {"refinement_steps", refinement_steps},
                     {"lns_iterations", lns.iterations},
+                    {"tree_seed_length", std::isnan(seed_length) ? nlohmann::json(nullptr) : nlohmann::json(seed_length * frame.unit())},
                     {"order", order},
                     {"configurations", configurations}};
   return result;

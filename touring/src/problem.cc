@@ -17,6 +17,11 @@ Problem Problem::FromScenario(const Scenario& scenario, double inset) {
   p.rho_ = scenario.vehicle.turn_radius;
   p.inset_ = inset;
   p.targets_ = scenario.targets;
+  p.reference_ = scenario.start.heading;
+  if (p.ends_ == Ends::kFreeStart) {
+    const Eigen::Vector2d d = p.size() >= 2 ? Eigen::Vector2d(p.targets_[1] - p.targets_[0]) : Eigen::Vector2d::Zero();
+    p.reference_ = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0;
+  }
   const Footprint& f = scenario.sensor;
   for (size_t i = 0; i < scenario.targets.size(); ++i)
     p.radius_.push_back(scenario.region(i) > 0 ? scenario.region(i) : f.is_disk() ? f.radius() : 0.0);
@@ -41,7 +46,7 @@ Pose Problem::Configuration(int i, double heading, double u) const {
   u -= std::floor(u);
   const Eigen::Vector2d& t = targets_[i];
   if (is_disk(i)) {
-    const double r = radius_[i] * (1.0 - inset_), a = kTwoPi * u;
+    const double r = radius_[i] * (1.0 - inset_), a = reference_ + kTwoPi * u;
     return {t.x() + r * std::cos(a), t.y() + r * std::sin(a), heading};
   }
   // The target at body point b of the footprint's boundary: p = t - R(psi) b.
@@ -57,7 +62,10 @@ Pose Problem::Configuration(int i, double heading, double u) const {
 
 double Problem::BoundaryParameter(int i, const Pose& q) const {
   const Eigen::Vector2d& t = targets_[i];
-  if (is_disk(i)) return WrapTwoPi(std::atan2(q.y - t.y(), q.x - t.x())) / kTwoPi;
+  if (is_disk(i)) {
+    const double u = WrapTwoPi(std::atan2(q.y - t.y(), q.x - t.x()) - reference_) / kTwoPi;
+    return u >= 1.0 ? 0.0 : u;
+  }
   const Eigen::Vector2d body = q.ToBody(t);
   double nearest = std::numeric_limits<double>::infinity(), u = 0.0;
   for (size_t k = 0; k < polygon_.size(); ++k) {

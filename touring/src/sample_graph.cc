@@ -28,41 +28,40 @@ double Step(const SampleGraph& g, int a, int b) { return b == kNone ? 0.0 : g.co
 
 }  // namespace
 
-SampleGraph::SampleGraph(const Problem& problem, std::vector<Sample> samples)
+SampleGraph::SampleGraph(const Problem& problem, const std::vector<Sample>& samples)
     : problem_(&problem), clusters_(problem.size()) {
   Extend(samples);
 }
 
-int SampleGraph::Extend(const std::vector<Sample>& samples) {
+int SampleGraph::Extend(const std::vector<Sample>& samples, const Budget* budget) {
+  const size_t old_stride = stride_, stride = old_stride + samples.size() + (old_stride == 0 ? 1 : 0);
+  std::vector<dubins::DubinsEndpoint> ends;
+  ends.emplace_back(problem_->start());
+  for (const Sample& s : samples_) ends.emplace_back(s.pose);
+  for (const Sample& s : samples) ends.emplace_back(s.pose);
+  // The new table is filled beside the old one, so a costing the budget stops leaves no trace.
+  std::vector<double> cost(stride * stride, 0.0);
+  for (size_t a = 0; a < old_stride; ++a)
+    std::copy(cost_.begin() + a * old_stride, cost_.begin() + (a + 1) * old_stride, cost.begin() + a * stride);
+  const size_t fresh = std::max<size_t>(old_stride, 1);
+  const std::span<const dubins::DubinsEndpoint> all(ends), added = all.subspan(fresh);
+  for (size_t a = 0; a < stride; ++a) {
+    if (budget && a % 64 == 0 && budget->TimeUpNow()) return -1;
+    double* row = cost.data() + a * stride;
+    if (a >= fresh)
+      dubins::DubinsShortestLengths(ends[a], all, problem_->rho(), std::span<double>(row, stride));
+    else
+      dubins::DubinsShortestLengths(ends[a], added, problem_->rho(),
+                                    std::span<double>(row + fresh, stride - fresh));
+  }
   const int first_new = size();
-  const size_t old_stride = stride_;
   for (const Sample& s : samples) {
     clusters_[s.target].push_back(size());
     samples_.push_back(s);
   }
-  stride_ = samples_.size() + 1;
-  std::vector<double> old = std::move(cost_);
-  cost_.assign(stride_ * stride_, 0.0);
-  for (size_t a = 0; a < old_stride; ++a)
-    std::copy(old.begin() + a * old_stride, old.begin() + (a + 1) * old_stride, cost_.begin() + a * stride_);
-  Cost(first_new);
+  stride_ = stride;
+  cost_ = std::move(cost);
   return first_new;
-}
-
-void SampleGraph::Cost(int first_new) {
-  std::vector<dubins::DubinsEndpoint> ends;
-  ends.emplace_back(problem_->start());
-  for (const Sample& s : samples_) ends.emplace_back(s.pose);
-  const size_t fresh = Node(first_new);
-  const std::span<const dubins::DubinsEndpoint> all(ends), added = all.subspan(fresh);
-  for (size_t a = 0; a < stride_; ++a) {
-    double* row = cost_.data() + a * stride_;
-    if (a >= fresh)
-      dubins::DubinsShortestLengths(ends[a], all, problem_->rho(), std::span<double>(row, stride_));
-    else
-      dubins::DubinsShortestLengths(ends[a], added, problem_->rho(),
-                                    std::span<double>(row + fresh, stride_ - fresh));
-  }
 }
 
 double SampleGraph::Length(const std::vector<int>& samples) const {

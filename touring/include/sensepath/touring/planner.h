@@ -12,8 +12,16 @@
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
 // time limit with the best route so far (status time_limit).
 //
+// Open paths first take the exact discrete tree search (discrete/optimal.h, at the run's
+// step) as a seed: where its path first senses each target is a sensing configuration, and the
+// Dubins paths joining them in that order are no longer than the tree's path between them, so
+// the route through them, which joins the samples, is no longer than the tree's optimum. This
+// matters most where one leg senses several targets in passing, which the chain of boundary
+// samples alone finds only by chance.
+//
 // details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
-// the graph at the end), "rounds", "refinement_steps", "lns_iterations", "order" and
+// the graph at the end), "rounds", "refinement_steps", "lns_iterations", "tree_seed_length" (the seed's
+// route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 
 #include <cstdint>
@@ -44,6 +52,11 @@ struct TouringOptions {
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)
   /// Boundary configurations lie this fraction of the set's size inside it (see Problem).
   double inset = 1e-6;
+  /// Seed open paths with the first sensing configurations of the exact tree search's path.
+  bool tree_seed = true;
+  /// Most wall time the seed's tree search may take (s), and at most a quarter of the time
+  /// limit; it stops with its best path so far.
+  double tree_seed_time_s = 0.5;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

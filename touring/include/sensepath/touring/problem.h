@@ -6,7 +6,7 @@
 // configuration of each S_i in some order, and the first entry into S_i lies on its boundary
 // (or the start already senses it). So each visit has two continuous variables: the heading psi
 // and the boundary parameter u in [0, 1) (the fraction of the footprint's perimeter at which
-// the target sits, or of the disk's circle at which the vehicle is).
+// the target sits, or of the disk's circle at which the vehicle is, from reference_heading()).
 
 #include <Eigen/Core>
 #include <utility>
@@ -34,6 +34,10 @@ class Problem {
   Ends ends() const { return ends_; }
   const Pose& start() const { return start_; }
   double rho() const { return rho_; }
+  /// The heading the samples and a disk's boundary parameter are measured from: the start
+  /// heading, or for a free start the direction from the first target to the second. Sampling
+  /// relative to it makes the samples, and so the plan, turn with the scenario.
+  double reference_heading() const { return reference_; }
   /// True when target i's set does not depend on the heading (a disk).
   bool is_disk(int i) const { return radius_[i] > 0.0; }
   /// True when the start pose already senses target i (open paths and closed tours with a start).
@@ -65,6 +69,7 @@ class Problem {
   Pose start_;
   double rho_ = 1.0;
   double inset_ = 0.0;
+  double reference_ = 0.0;
   std::vector<Eigen::Vector2d> targets_;
   std::vector<double> radius_;                  // disk radius, 0 for the footprint
   std::vector<Eigen::Vector2d> polygon_;        // footprint vertices, counter-clockwise

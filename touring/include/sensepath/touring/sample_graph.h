@@ -37,9 +37,11 @@ struct Route {
 class SampleGraph {
  public:
   /// Costs every ordered pair of samples (and the start pose) with the batch Dubins kernel.
-  SampleGraph(const Problem& problem, std::vector<Sample> samples);
+  SampleGraph(const Problem& problem, const std::vector<Sample>& samples);
   /// Appends samples, costing only the pairs that involve them; returns the first new index.
-  int Extend(const std::vector<Sample>& samples);
+  /// With a budget, costing stops when its time runs out: then the graph is left as it was and
+  /// the result is -1 (costing a few thousand samples takes a good part of a second).
+  int Extend(const std::vector<Sample>& samples, const Budget* budget = nullptr);
 
   const Problem& problem() const { return *problem_; }
   int size() const { return static_cast<int>(samples_.size()); }
@@ -58,7 +60,6 @@ class SampleGraph {
 
  private:
   size_t Node(int k) const { return static_cast<size_t>(k + 1); }
-  void Cost(int first_new);
 
   const Problem* problem_;
   std::vector<Sample> samples_;

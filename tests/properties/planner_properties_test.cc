@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -147,26 +148,28 @@ TEST_P(PlannerProperties, RefusesOrVerifiesWithinItsTimeLimit) {
 }
 
 // How closely a planner keeps the same problem in another unit or frame.
-//   - The tree searchers and `optimal` search in the start pose's frame with the turn radius as
-//     unit: the same status and length to 1e-6 under every transform.
-//   - The constrained-end planners and `touring` grid or sample headings in the world frame, so a
-//     rotation or a mirror moves their grid against the problem: within 5 %, status not
-//     compared. Under scaling and translation only rounding changes: 1e-4 (their convergence
-//     tolerances) and the same status, except Ipopt, whose iterations carry rounding into
-//     another local minimum (2 %, status not compared).
+//   - Scaled or moved, every planner gives the same status and length to 1e-6: the tree
+//     searchers and `optimal` search in the start pose's frame with the turn radius as unit, the
+//     constrained-end planners and `touring` in turning radii about the start, on a grid of
+//     2^-32 of them (core/unit_frame.h), so that they see the same numbers to the last bit.
+//   - Rotated or mirrored, the tree searchers, `optimal` and `touring` (which samples headings
+//     from the start heading) give the same status and length to 1e-6. The constrained-end
+//     planners grid headings from the start heading too, but their objective is evaluated in
+//     world coordinates, and a rotation changes it in its last bits; a search that meets two
+//     nearly equal local minima may then take the other. Measured on the property label's ten
+//     scenarios: Dubins strings within 1e-3, linkage grids and bracketing 2 %, the local
+//     optimizers on the linkage objective (kinked wherever a segment's turn changes side) 6.4 %.
 struct Invariance {
   double tolerance;
   bool same_status;
 };
+bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 Invariance Expected(const std::string& planner, bool rotation_or_mirror) {
-  static const std::vector<std::string> frame_free = {"potential-single", "potential-multi",
-                                                      "branch-single",    "branch-multi",
-                                                      "lrta",             "nilrta",
-                                                      "optimal"};
-  if (std::find(frame_free.begin(), frame_free.end(), planner) != frame_free.end()) return {1e-6, true};
-  if (rotation_or_mirror) return {5e-2, false};
-  if (planner.size() > 6 && planner.compare(planner.size() - 6, 6, "-ipopt") == 0) return {2e-2, false};
-  return {1e-4, true};
+  if (!rotation_or_mirror) return {1e-6, true};
+  if (StartsWith(planner, "dubins-")) return {5e-3, false};
+  if (planner == "linkage-nlopt" || planner == "linkage-ipopt") return {0.15, false};
+  if (StartsWith(planner, "linkage-")) return {5e-2, false};
+  return {1e-6, true};  // the tree searchers, optimal, touring, and any planner added later
 }
 
 TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
@@ -175,6 +178,7 @@ TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
   const int count = EnvCount("SENSEPATH_PROPERTY_INVARIANCE", 1);
   PlanOptions options;
   options.time_limit_s = 30.0;  // a safety net: a run it stops is not compared
+  double worst[2] = {0.0, 0.0};  // largest relative change: scale or move, rotation or mirror
   for (const Scenario& s : ThesisScenarios(3, count, 8100)) {
     const PlanResult base = planner->Plan(s, options);
     if (base.status == PlanStatus::kTimeLimit) continue;
@@ -198,12 +202,18 @@ TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
       const std::string what = GetParam() + " on " + s.id + " " + v.what;
       if (r.status == PlanStatus::kTimeLimit) continue;
       const Invariance expected = Expected(GetParam(), v.rotation_or_mirror);
+      if (base.length > 0.0)
+        worst[v.rotation_or_mirror] = std::max(worst[v.rotation_or_mirror],
+                                               std::abs(r.length / r.turn_radius - base.length / base.turn_radius) /
+                                                   (base.length / base.turn_radius));
       if (expected.same_status) EXPECT_EQ(r.status, base.status) << what << ": " << r.message;
       EXPECT_NEAR(r.length / r.turn_radius, base.length / base.turn_radius,
                   expected.tolerance * base.length / base.turn_radius)
           << what;
     }
   }
+  std::cout << GetParam() << ": largest relative change " << worst[0] << " scaled or moved, "
+            << worst[1] << " rotated or mirrored\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, PlannerProperties, ::testing::ValuesIn(PlannerNames()),

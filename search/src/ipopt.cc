@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include "sensepath/core/angle.h"
@@ -20,8 +21,11 @@ using ::Ipopt::Number;
 
 class ObjectiveNlp : public ::Ipopt::TNLP {
  public:
-  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start, double scale)
-      : eval_(eval), fd_step_(fd_step), start_(std::move(start)), scale_(scale) {}
+  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start, double scale,
+               int stall_iterations, double stall_tol)
+      : eval_(eval), fd_step_(fd_step), start_(std::move(start)), scale_(scale),
+        stall_iterations_(stall_iterations), stall_tol_(stall_tol) {}
+  bool stalled() const { return stalled_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -69,6 +73,21 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
     return true;
   }
+  // The stall test: the best value Ipopt's iterates reached, and iterations since it last
+  // improved by more than stall_tol of itself. Returning false asks Ipopt to stop.
+  bool intermediate_callback(::Ipopt::AlgorithmMode, Index, Number obj_value, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const ::Ipopt::IpoptData*,
+                             ::Ipopt::IpoptCalculatedQuantities*) override {
+    if (stall_iterations_ <= 0) return true;
+    if (obj_value < best_ - stall_tol_ * std::abs(best_)) {
+      best_ = obj_value;
+      since_ = 0;
+    } else if (++since_ >= stall_iterations_) {
+      stalled_ = true;
+      return false;
+    }
+    return true;
+  }
   void finalize_solution(::Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
                          Index, const Number*, const Number*, Number, const ::Ipopt::IpoptData*,
                          ::Ipopt::IpoptCalculatedQuantities*) override {}
@@ -78,6 +97,11 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   double fd_step_;
   std::vector<double> start_;
   double scale_;
+  int stall_iterations_;
+  double stall_tol_;
+  double best_ = std::numeric_limits<double>::infinity();
+  int since_ = 0;
+  bool stalled_ = false;
 };
 
 const char* StatusName(::Ipopt::ApplicationReturnStatus s) {
@@ -109,6 +133,10 @@ void Ipopt::Options::Declare(OptionSet& set) {
   set.Add("tol", &tol, "Ipopt tol", 1e-14, 1.0);
   set.Add("start_step_deg", &start_step_deg, "coarse grid step giving the start point (degrees)",
           1e-3, 360.0);
+  set.Add("stall_iterations", &stall_iterations,
+          "stop, converged, after this many iterations improving the objective by less than stall_tol (0: never)",
+          0, 1000000);
+  set.Add("stall_tol", &stall_tol, "relative improvement below which an iteration counts as stalled", 0.0, 1.0);
 }
 
 SearchReport Ipopt::Run(const Options& o, Evaluator& eval, uint64_t) {
@@ -136,21 +164,25 @@ SearchReport IpoptFrom(const Ipopt::Options& o, Evaluator& eval, const std::vect
   app->Options()->SetNumericValue("tol", o.tol);
   app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   ::Ipopt::ApplicationReturnStatus status = app->Initialize();
+  bool stalled = false;
   if (status == ::Ipopt::Solve_Succeeded) {
-    ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start),
-                                                       std::isfinite(eval.best_f()) && eval.best_f() > 0.0 ? eval.best_f() : 1.0);
+    ObjectiveNlp* raw = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start),
+                                         std::isfinite(eval.best_f()) && eval.best_f() > 0.0 ? eval.best_f() : 1.0,
+                                         o.stall_iterations, o.stall_tol);
+    ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = raw;
     status = app->OptimizeTNLP(nlp);
+    stalled = raw->stalled();
     if (::Ipopt::IsValid(app->Statistics())) report.iterations = app->Statistics()->IterationCount();
   }
   if (status == ::Ipopt::Maximum_Iterations_Exceeded) {
     report.status = PlanStatus::kEvaluationLimit;
     report.message = "max_iterations (" + std::to_string(o.max_iterations) + ") reached by Ipopt";
   }
-  report.details = {{"ipopt_status", StatusName(status)},
+  report.details = {{"ipopt_status", stalled ? "Objective_Stalled" : StatusName(status)},
                     {"ipopt_iterations", report.iterations},
                     {"gradient", eval.has_gradient() ? "exact" : "central differences"},
                     {"fd_step", o.fd_step},
-                    {"converged", status == ::Ipopt::Solve_Succeeded ||
+                    {"converged", stalled || status == ::Ipopt::Solve_Succeeded ||
                                       status == ::Ipopt::Solved_To_Acceptable_Level}};
   return report;
 }

@@ -72,7 +72,12 @@ void AddProbes(const Problem& problem, const Pose& from, int count, const std::v
 // path in its time.
 std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
   if (!(time_s > 0.0)) return {};
-  const discrete::OptimalPlanner tree("optimal", discrete::OptimalOptions{});
+  // A step table 4x coarser than optimal's own (cells of 0.04 Rt) builds in a few tens of
+  // milliseconds, which a time limit cannot interrupt; its heuristic is weaker but still a
+  // lower bound, so the search is as exact and, on these few targets, still fast.
+  discrete::OptimalOptions coarse;
+  coarse.table_cell = 0.04;
+  const discrete::OptimalPlanner tree("optimal", coarse);
   PlanOptions seed = options;
   seed.time_limit_s = time_s;
   seed.record_trace = false;

@@ -3,7 +3,10 @@
 // point of a coarse grid, an interior-point search with a quasi-Newton (L-BFGS) Hessian and
 // the objective's own gradient where it has one, else central differences of step fd_step.
 // The string length is discontinuous where the Dubins word changes (§2.2.3), so Ipopt may stop
-// at a local minimum or on a discontinuity; its return status is reported in details.
+// at a local minimum or on a discontinuity; its return status is reported in details. On a kink
+// its tolerance on the gradient is never met and it would run to max_iterations, so the search
+// also ends, converged, when `stall_iterations` iterations in a row improve the objective by
+// less than `stall_tol` of it (details: ipopt_status "Objective_Stalled").
 
 #include <string>
 
@@ -18,6 +21,8 @@ struct Ipopt {
     int max_iterations = 100;
     double tol = 1e-8;
     double start_step_deg = 30.0;  ///< coarse grid giving the start point
+    int stall_iterations = 20;     ///< 0: never stop on a stalled objective
+    double stall_tol = 1e-10;      ///< relative
 
     void Declare(OptionSet& set);
     bool IsValid(std::string* error) const { return true; }

@@ -18,12 +18,13 @@ void BranchOptions::Declare(OptionSet& set) {
   set.Add("field", &field, "potential path branched from", {"single", "multi"});
   set.Add("branch_probability", &branch_probability, "chance of branching at each node", 0.0, 1.0);
   set.Add("points", &points, "random points per branching", 1, 1000);
-  set.Add("region", &region, "where random points are drawn", {"targets", "local"});
+  set.Add("region", &region, "where random points are drawn", {"local", "targets"});
   set.Add("region_margin", &region_margin, "targets region: growth of the bounding box, sensor widths",
           0.0, 1e3);
   set.Add("local_radius", &local_radius, "local region: disc radius, turn radii", 1e-6, 1e3);
   set.Add("max_branch_depth", &max_branch_depth, "nested branchings", 0, 100);
-  set.Add("max_local_paths", &max_local_paths, "local paths in all", 0);
+  set.Add("max_local_paths", &max_local_paths, "local paths in all passes", 0);
+  set.Add("passes", &passes, "passes from the root; 0 = until max_local_paths are flown", 0);
   set.Add("local_max_steps", &local_max_steps, "steps of one local path", 1);
   set.Add("max_steps", &max_steps, "steps of one potential path", 1);
   set.Add("special_case", &special_case, "§3.1.4 turn-circle rule");
@@ -144,8 +145,20 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
       b.best_steps_ = static_cast<int>(seed.size());
     }
   }
-  std::vector<Move> prefix;
-  b.Branch(model.Root(), prefix, 0);
+  // Algorithm 2 is one pass of random draws; it is repeated from the root, each pass drawing
+  // afresh, until max_local_paths local paths are flown. One pass finds the turn that a
+  // scenario's best path needs near its start only when the start is branched and a point
+  // there is drawn (a few in a hundred on the demo scenario); the passes make that likely.
+  // Without branching every pass is the same potential path, so there is one.
+  // A pass may fly no local path (short paths, few draws), so passes are capped too.
+  const bool branches = options_.branch_probability > 0 && options_.max_branch_depth > 0;
+  const int max_passes = !branches ? 1 : options_.passes > 0 ? options_.passes : options_.max_local_paths;
+  int passes = 0;
+  do {
+    std::vector<Move> prefix;
+    b.Branch(model.Root(), prefix, 0);
+    ++passes;
+  } while (passes < max_passes && !b.stopped_ && b.local_paths_ < options_.max_local_paths);
   const bool have_best = b.best_steps_ != std::numeric_limits<int>::max();
   if (b.stopped_) {
     StopForTime(options, have_best, &result);
@@ -158,6 +171,7 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
   result.stats.nodes_expanded = static_cast<int64_t>(b.best_.size());
   result.details = {{"steps", static_cast<int>(b.best_.size())},
                     {"local_paths", b.local_paths_},
+                    {"passes", passes},
                     {"field", options_.field},
                     {"pruned_tree", model.geometry().pruned()},
                     {"sensing", options_.sensing}};

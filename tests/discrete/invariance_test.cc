@@ -42,7 +42,7 @@ std::vector<Case> Cases() {
           {"potential-multi", {}, 0.2353},
           {"branch-single", {}, 0.2353},
           {"branch-multi", {}, 0.2353},
-          {"branch-single", {{"region", "local"}}, 0.2353},
+          {"branch-single", {{"region", "targets"}}, 0.2353},
           {"lrta", {}, 0.4706},
           {"lrta", {{"heuristic", "listing"}, {"cull", "listing"}}, 0.4706},
           {"nilrta", {{"run_limit", "200"}}, 0.2353},
@@ -98,10 +98,30 @@ TEST(DiscreteInvariance, DemoScenarioAtUnitTurnRadiusAsInFeet) {
       EXPECT_GE(LengthRt(*r), optimum - 1e-9) << name;  // nothing beats the tree's optimum
     }
     EXPECT_NEAR(LengthRt(in_rt), LengthRt(in_feet), 1e-12) << name;
-    // The searches that find the optimum here; the branching's random points are a matter of
-    // the seed (the same in both units, as checked above).
-    if (name == "lrta" || name == "nilrta" || name == "optimal")
+    // The searches that find the optimum here: its first step turns away from the targets and
+    // its last goes straight where the field turns, two single-step bends of the potential
+    // path that the branching's passes find.
+    if (name == "lrta" || name == "nilrta" || name == "optimal" || name == "branch-multi") {
       EXPECT_NEAR(LengthRt(in_rt), optimum, 1e-9) << name;
+    }
+  }
+}
+
+TEST(DiscreteInvariance, BranchingFindsTheDemoOptimumWhateverTheSeedAndUnit) {
+  // Not one lucky seed: every seed of ten finds the 12-step optimum, in feet and at R_t = 1.
+  const Scenario feet = experiments::DemoScenario();
+  const Scenario unit = Scaled(feet, 1.0 / 1700.0);
+  const auto planner = Registry().Create("branch-multi");
+  const double optimum = 12 * 400.0 / 1700.0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    PlanOptions o;
+    o.step_rad = 400.0 / 1700.0;
+    o.seed = seed;
+    for (const Scenario* s : {&feet, &unit}) {
+      const PlanResult r = planner->Plan(*s, o);
+      ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+      EXPECT_NEAR(LengthRt(r), optimum, 1e-9) << "seed " << seed << " R_t " << s->vehicle.turn_radius;
+    }
   }
 }
 

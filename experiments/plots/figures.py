@@ -6,8 +6,8 @@ Statistics (means, sigma, the 99.7 % bound of thesis §4.1.2, paired differences
 fit) come from `sensepath report`, so they have one implementation (experiments/src/stats.cc);
 the runs themselves (paths, histograms, tree depths) come from `sensepath report --runs`, so the
 filter of superseded runs and the list of columns are report's too.
-A figure whose planners are not registered yet is still written, from whatever data exists,
-and its caption names the missing planners. Nothing is ever made up.
+A figure whose planners have no runs in the database yet is still written, from whatever data
+exists, and its caption names the planners without runs. Nothing is ever made up.
 """
 
 import csv
@@ -44,17 +44,17 @@ class Experiment:
         self._rows = [json.loads(line) for line in text.splitlines() if line.strip()]
         self._reports = {}
 
-    # Labels in config order that have data; and those the config lists but could not run.
+    # Labels in config order that have data; and those wanted (default: every one the config
+    # lists) that have none.
     def labels(self):
         present = {r["label"] for r in self._rows}
         order = [p["label"] for p in self.meta["planners"]]
         return [l for l in order if l in present] + sorted(present - set(order))
 
     def missing(self, wanted=None):
-        skipped = list(self.meta.get("skipped_planners", []))
-        if wanted is not None:
-            skipped = [w for w in wanted if w in skipped or w not in self.labels()]
-        return skipped
+        if wanted is None:
+            wanted = [p["label"] for p in self.meta["planners"]]
+        return [w for w in wanted if w not in self.labels()]
 
     def rows(self, label=None, step=None, targets=None, usable=True):
         out = []
@@ -148,7 +148,7 @@ def fmt_list(values):
 def missing_note(missing):
     if not missing:
         return ""
-    return (" Missing (planner not registered yet, so not run): " + ", ".join(missing) + ".")
+    return " No runs of: " + ", ".join(missing) + "."
 
 
 # ---------------------------------------------------------------------------------------------
@@ -248,7 +248,7 @@ def path_figure(exp, number, label, title, pick=0, fallback=False):
         rows = exp.rows(label=used)
         note = f" {label} has no data, so the path shown is {used}'s."
     if not rows:
-        no_data(ax, f"No data: planner '{label}' is not registered yet.")
+        no_data(ax, f"No data: planner '{label}' has no runs.")
         caption = (f"Thesis Fig. {number}: {title}. Not drawn: {label} has no runs."
                    + missing_note([label]) + " " + exp.describe())
         return fig, caption
@@ -515,7 +515,7 @@ def fig4_10(exps):
             ax.set_ylabel(y)
     else:
         for ax in axes:
-            no_data(ax, "No data: nilrta is not registered yet.")
+            no_data(ax, "No data: nilrta has no runs.")
     axes[0].set_title("(a) running time")
     axes[1].set_title("(b) path length")
     caption = ("Thesis Fig. 4.10: NILRTA* running time (a) and path length (b) vs run limit at "
@@ -669,7 +669,7 @@ def validation_figure(exps, number, source, title):
         by_label.setdefault(r["label"], {})[r["scenario_hash"]] = r
     wanted = ["lrta", "dubins-global"]
     if not rows:
-        no_data(ax, "No data: needs lrta and dubins-global (not registered yet).")
+        no_data(ax, "No data: needs runs of lrta and dubins-global.")
         return fig, (f"Thesis Fig. {number}: {title}. Not drawn." + missing_note(exp.missing(wanted))
                      + " " + exp.describe())
     first = rows[0]["scenario_hash"]

@@ -272,7 +272,7 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
     const std::string where = "planners[" + std::to_string(i) + "].";
     json p = planners[i];
     if (p.is_string()) p = json{{"name", p}};
-    CheckKeys(p, where, {"name", "label", "options", "optional"});
+    CheckKeys(p, where, {"name", "label", "options"});
     PlannerSpec spec;
     const json& name = Need(p, "name", where);
     if (!name.is_string()) throw InputError(where + "name: expected a planner name");
@@ -282,24 +282,15 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
       if (!p["label"].is_string()) throw InputError(where + "label: expected a string");
       spec.label = p["label"].get<std::string>();
     }
-    if (p.contains("optional")) {
-      if (!p["optional"].is_boolean()) throw InputError(where + "optional: expected true or false");
-      spec.optional = p["optional"].get<bool>();
-    }
     if (p.contains("options") && !p["options"].is_null()) {
       if (!p["options"].is_object()) throw InputError(where + "options: expected a mapping");
       for (const auto& [key, value] : p["options"].items())
         spec.options[key] = OptionValue(value, where + "options." + key);
     }
     if (!registry.Find(spec.name)) {
-      if (spec.optional) {
-        c.skipped_planners.push_back(spec.label);
-        continue;
-      }
       std::string known;
       for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(where + "name: unknown planner '" + spec.name + "' (known: " + known +
-                       "; mark it 'optional: true' to skip it until it is registered)");
+      throw InputError(where + "name: unknown planner '" + spec.name + "' (known: " + known + ")");
     }
     try {
       registry.Create(spec.name, spec.options);
@@ -313,8 +304,6 @@ ExperimentConfig ParseExperimentConfig(const json& j, const std::string& base_di
       throw InputError(where + "label: duplicate label '" + spec.label + "'");
     c.planners.push_back(std::move(spec));
   }
-  // Every planner optional and none registered yet: a valid config with nothing to run (the
-  // figure scripts then say which planners are missing).
 
   // Steps (§3.1.2: dpsi = dS / R_t), as radians or as lengths in the scenarios' unit.
   if (j.contains("steps_rad") && j.contains("steps_ft"))

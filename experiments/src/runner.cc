@@ -230,9 +230,6 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
     if (done.count(r.key)) ++summary.skipped;
     else todo.push_back(&r);
   }
-  for (const std::string& p : c.skipped_planners)
-    log << "sensepath: experiment: note: optional planner '" << p
-        << "' is not registered; its runs are skipped\n";
 
   const std::string version = CodeVersion(), host = HostName(), cpu = CpuModel();
   std::vector<std::string> options, all_options;

@@ -106,6 +106,9 @@ TEST_F(ExperimentCli, EveryExperimentVerbHasHelp) {
 TEST_F(ExperimentCli, BadConfigsGiveOneLineNamingTheField) {
   Write("unknown.yaml", "scenarios: {generate: {targets: 3, count: 2}}\nplanners: [warp-drive]\n");
   ExpectOneLineError("experiment unknown.yaml", "planners[0].name: unknown planner 'warp-drive'");
+  Write("optional.yaml", "scenarios: {generate: {targets: 3, count: 2}}\n"
+                         "planners: [{name: warp-drive, optional: true}]\n");
+  ExpectOneLineError("experiment optional.yaml", "planners[0].optional: unknown field");
   Write("missing.yaml", "scenarios: {generate: {targets: 3, count: 2}}\n");
   ExpectOneLineError("experiment missing.yaml", "planners: missing field");
   Write("missing2.yaml", "scenarios: {generate: {targets: 3}}\nplanners: [potential-single]\n");

@@ -36,8 +36,7 @@ class Runner : public ::testing::Test {
     return json::parse(R"({"name": "t",
       "scenarios": {"generate": {"targets": [2, 3], "count": 4, "seed": 3}},
       "planners": [{"name": "potential-single"},
-                   {"name": "potential-single", "label": "along", "options": {"sensing": "along"}},
-                   {"name": "not-yet-there", "optional": true}],
+                   {"name": "potential-single", "label": "along", "options": {"sensing": "along"}}],
       "steps_rad": [0.235, 0.353], "seeds": [1, 2], "time_limit_s": 10})");
   }
   // Message of the InputError that parsing `j` throws ("" if none).
@@ -54,13 +53,12 @@ class Runner : public ::testing::Test {
   PlannerRegistry registry_ = BuiltinRegistry();
 };
 
-TEST_F(Runner, ExpandsConfigInOrderAndSkipsOptionalPlanners) {
+TEST_F(Runner, ExpandsConfigInOrder) {
   const ExperimentConfig c = ParseExperimentConfig(Base(), "", registry_);
   EXPECT_EQ(c.scenarios.size(), 8u);
   EXPECT_EQ(c.scenarios[0].targets.size(), 2u);
   EXPECT_EQ(c.scenarios[7].targets.size(), 3u);
   ASSERT_EQ(c.planners.size(), 2u);
-  EXPECT_EQ(c.skipped_planners, std::vector<std::string>{"not-yet-there"});
   EXPECT_EQ(c.planners[1].options.at("sensing"), "along");
   const auto runs = ExpandRuns(c, 1);
   EXPECT_EQ(runs.size(), 8u * 2 * 2 * 2);
@@ -73,7 +71,6 @@ TEST_F(Runner, YamlAndJsonConfigsAgree) {
   std::ofstream(Path("c.yaml")) << "name: t\nscenarios:\n  generate: {targets: [2, 3], count: 4, seed: 3}\n"
                                    "planners:\n  - name: potential-single\n"
                                    "  - {name: potential-single, label: along, options: {sensing: along}}\n"
-                                   "  - {name: not-yet-there, optional: true}\n"
                                    "steps_rad: [0.235, 0.353]\nseeds: [1, 2]\ntime_limit_s: 10\n";
   std::ofstream(Path("c.json")) << Base().dump();
   const auto y = ExpandRuns(ReadExperimentConfig(Path("c.yaml"), registry_), 1);
@@ -137,6 +134,14 @@ TEST_F(Runner, BadConfigsNameTheField) {
   j["planners"][0]["name"] = "warp-drive";
   EXPECT_NE(ErrorOf(j).find("planners[0].name: unknown planner 'warp-drive'"), std::string::npos)
       << ErrorOf(j);
+  // Every planner is registered: an entry may not ask to be skipped when it is not.
+  j = Base();
+  j["planners"][1]["optional"] = true;
+  EXPECT_NE(ErrorOf(j).find("planners[1].optional: unknown field (allowed: label, name, options)"),
+            std::string::npos)
+      << ErrorOf(j);
+  j["planners"][1]["name"] = "warp-drive";
+  EXPECT_NE(ErrorOf(j).find("planners[1].optional: unknown field"), std::string::npos) << ErrorOf(j);
   j = Base();
   j.erase("planners");
   EXPECT_NE(ErrorOf(j).find("planners: missing field"), std::string::npos) << ErrorOf(j);

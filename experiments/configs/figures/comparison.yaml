@@ -6,11 +6,11 @@ scenarios:
   generate: {targets: 3, count: 50, seed: 2003}
 planners:
   - name: potential-single
-  - {name: potential-multi, optional: true}
-  - {name: branch-single, optional: true}
-  - {name: branch-multi, optional: true}
-  - {name: lrta, optional: true}
-  - {name: nilrta, optional: true}
-  - {name: optimal, optional: true}  # beyond the thesis: the exact A* over the same tree
+  - potential-multi
+  - branch-single
+  - branch-multi
+  - lrta
+  - nilrta
+  - optimal  # beyond the thesis: the exact A* over the same tree
 steps_rad: [0.177]
 time_limit_s: 60

@@ -5,10 +5,10 @@ scenarios:
   generate: {targets: 3, count: 4, seed: 311}
 planners:
   - name: potential-single
-  - {name: potential-multi, optional: true}
-  - {name: branch-single, optional: true}
-  - {name: branch-multi, optional: true}
-  - {name: lrta, optional: true}
-  - {name: nilrta, optional: true}
+  - potential-multi
+  - branch-single
+  - branch-multi
+  - lrta
+  - nilrta
 steps_rad: [0.177]
 time_limit_s: 60

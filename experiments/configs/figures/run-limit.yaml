@@ -4,10 +4,10 @@ name: run-limit
 scenarios:
   generate: {targets: 3, count: 100, seed: 2003}
 planners:
-  - {name: nilrta, label: nilrta-100, optional: true, options: {run_limit: 100}}
-  - {name: nilrta, label: nilrta-500, optional: true, options: {run_limit: 500}}
-  - {name: nilrta, label: nilrta-1000, optional: true, options: {run_limit: 1000}}
-  - {name: nilrta, label: nilrta-5000, optional: true, options: {run_limit: 5000}}
-  - {name: nilrta, label: nilrta-10000, optional: true, options: {run_limit: 10000}}
+  - {name: nilrta, label: nilrta-100, options: {run_limit: 100}}
+  - {name: nilrta, label: nilrta-500, options: {run_limit: 500}}
+  - {name: nilrta, label: nilrta-1000, options: {run_limit: 1000}}
+  - {name: nilrta, label: nilrta-5000, options: {run_limit: 5000}}
+  - {name: nilrta, label: nilrta-10000, options: {run_limit: 10000}}
 steps_rad: [0.177]
 time_limit_s: 60

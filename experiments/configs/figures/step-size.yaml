@@ -8,9 +8,9 @@ name: step-size
 scenarios:
   generate: {targets: 3, count: 40, seed: 2003}
 planners:
-  - {name: lrta, optional: true}
-  - {name: nilrta, optional: true, options: {run_limit: 10000}}
-  - {name: nilrta, label: nilrta-100, optional: true, options: {run_limit: 100}}
+  - lrta
+  - {name: nilrta, options: {run_limit: 10000}}
+  - {name: nilrta, label: nilrta-100, options: {run_limit: 100}}
   - name: potential-single
 steps_rad: [0.177, 0.235, 0.294, 0.353, 0.412, 0.471, 0.530, 0.589, 0.647, 0.706]
 time_limit_s: 60

@@ -6,10 +6,10 @@ scenarios:
   generate: {targets: [1, 2, 3, 4, 5, 6, 7, 8], count: 10, seed: 2003}
 planners:
   - name: potential-single
-  - {name: potential-multi, optional: true}
-  - {name: branch-single, optional: true}
-  - {name: branch-multi, optional: true}
-  - {name: lrta, optional: true}
-  - {name: nilrta, optional: true}
+  - potential-multi
+  - branch-single
+  - branch-multi
+  - lrta
+  - nilrta
 steps_rad: [0.235]
 time_limit_s: 60

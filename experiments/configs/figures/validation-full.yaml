@@ -7,7 +7,7 @@ name: validation-full
 scenarios:
   generate: {targets: 3, count: 10, seed: 42}
 planners:
-  - {name: lrta, optional: true}
-  - {name: dubins-global, optional: true, options: {resolution_deg: 1, threads: 1}}  # §4.2: one degree; one thread per run (--jobs runs in parallel)
+  - lrta
+  - {name: dubins-global, options: {resolution_deg: 1, threads: 1}}  # §4.2: one degree; one thread per run (--jobs runs in parallel)
 steps_rad: [0.177]
 time_limit_s: 60

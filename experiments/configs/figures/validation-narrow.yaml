@@ -11,7 +11,7 @@ scenarios:
     seed: 42
     sensor: {type: rectangle, along_track: 357, cross_track: 49.3}
 planners:
-  - {name: lrta, optional: true}
-  - {name: dubins-global, optional: true, options: {resolution_deg: 1, threads: 1}}  # §4.2: one degree; one thread per run (--jobs runs in parallel)
+  - lrta
+  - {name: dubins-global, options: {resolution_deg: 1, threads: 1}}  # §4.2: one degree; one thread per run (--jobs runs in parallel)
 steps_rad: [0.177]
 time_limit_s: 60

@@ -70,7 +70,6 @@ Command AddExperimentCommand(CLI::App& parent) {
                                   {"node_limit", config.node_limit},
                                   {"memory_limit_mb",
                                    experiments::EffectiveMemoryLimitMb(config, o.jobs)},
-                                  {"skipped_planners", config.skipped_planners},
                                   {"runs", runs.size()}};
               if (config.bound.enabled)  // options as given, as the planners' below
                 j["bound"] = {{"time_limit_s", config.bound.time_limit_s},

@@ -24,7 +24,6 @@ struct PlannerSpec {
   /// Every option of the planner: its defaults overridden by `options`. The run key is built
   /// from these, so giving a default explicitly or leaving it out is the same run.
   KeyValues all_options;
-  bool optional = false;  ///< skipped with a note when `name` is not registered
 };
 
 /// The config's `bound:` section: a certified lower bound (bounds/tour_bound.h) computed once per
@@ -41,8 +40,7 @@ struct BoundSpec {
 struct ExperimentConfig {
   std::string name;                  ///< defaults to the config file's stem
   std::vector<Scenario> scenarios;   ///< every source concatenated, ids made unique
-  std::vector<PlannerSpec> planners; ///< after dropping optional planners not registered
-  std::vector<std::string> skipped_planners;  ///< optional planners not registered
+  std::vector<PlannerSpec> planners; ///< every one registered (checked when parsed)
   std::vector<double> steps_rad;     ///< step sizes dpsi = dS / R_t (§3.1.2)
   std::vector<uint64_t> seeds;
   double time_limit_s = 60.0;        ///< per run; thesis §4.1.1: one minute. 0 = none

@@ -1,7 +1,6 @@
 # A sweep of a few planners on a few scenarios that runs in well under a minute:
 #   build/bin/sensepath experiment experiments/configs/quick.yaml --db quick.sqlite
 #   build/bin/sensepath report --db quick.sqlite
-# Planners marked `optional: true` are skipped with a note until they are registered.
 name: quick
 description: Smoke sweep, 3-target thesis scenarios (§4.1.1), three step sizes.
 scenarios:
@@ -9,9 +8,9 @@ scenarios:
 planners:
   - name: potential-single
   - {name: potential-single, label: potential-single-along, options: {sensing: along}}
-  - {name: nilrta, optional: true, options: {run_limit: 100}}
-  - {name: branch-single, optional: true}
-  - {name: dubins-bracket, optional: true}
+  - {name: nilrta, options: {run_limit: 100}}
+  - branch-single
+  - dubins-bracket
 steps_rad: [0.235, 0.294, 0.353]
 seeds: [1]
 time_limit_s: 2

@@ -146,13 +146,15 @@ PlanResult BranchPlanner::DoPlan(const Scenario& scenario, const PlanOptions& op
     }
   }
   // Algorithm 2 is one pass of random draws; it is repeated from the root, each pass drawing
-  // afresh, until max_local_paths local paths are flown. One pass finds the turn that a
-  // scenario's best path needs near its start only when the start is branched and a point
-  // there is drawn (a few in a hundred on the demo scenario); the passes make that likely.
-  // Without branching every pass is the same potential path, so there is one.
-  // A pass may fly no local path (short paths, few draws), so passes are capped too.
+  // afresh, until max_local_paths local paths are flown (or `passes` passes, when given). One
+  // pass finds the turn that a scenario's best path needs near its start only when the start
+  // is branched and a point there is drawn (a few in a hundred on the demo scenario); the
+  // passes make that likely. A pass may fly no local path (short paths, few draws), so the
+  // passes are capped by max_local_paths too; without branching every pass is the same
+  // potential path, so there is one.
   const bool branches = options_.branch_probability > 0 && options_.max_branch_depth > 0;
-  const int max_passes = !branches ? 1 : options_.passes > 0 ? options_.passes : options_.max_local_paths;
+  const int max_passes =
+      !branches ? 1 : options_.passes > 0 ? options_.passes : options_.max_local_paths;
   int passes = 0;
   do {
     std::vector<Move> prefix;

@@ -104,6 +104,29 @@ TEST(DiscreteBudgets, StepCapsOfTheWalksAndTheBranching) {
   }
 }
 
+TEST(DiscreteBudgets, BranchingPassesEndAtTheLocalPathBudgetOrTheirCount) {
+  const PlannerRegistry registry = Registry();
+  for (const Scenario& s : testing::ThesisScenarios(3, 5, 6)) {
+    for (int budget : {0, 1, 37, 500}) {
+      const PlanResult r =
+          registry.Create("branch-multi", {{"max_local_paths", std::to_string(budget)}})->Plan(s);
+      ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+      EXPECT_LE(r.stats.iterations, budget) << s.id;
+      EXPECT_GE(r.details["passes"].get<int>(), 1) << s.id;
+      EXPECT_LE(r.details["passes"].get<int>(), std::max(budget, 1)) << s.id;
+    }
+    for (int passes : {1, 3}) {
+      const PlanResult r =
+          registry.Create("branch-single", {{"passes", std::to_string(passes)}})->Plan(s);
+      EXPECT_EQ(r.details["passes"].get<int>(), passes) << s.id;
+    }
+    // Without branching there is nothing to draw again: one pass, no local path.
+    const PlanResult r = registry.Create("branch-single", {{"branch_probability", "0"}})->Plan(s);
+    EXPECT_EQ(r.details["passes"].get<int>(), 1) << s.id;
+    EXPECT_EQ(r.stats.iterations, 0) << s.id;
+  }
+}
+
 TEST(DiscreteBudgets, StepsBeyondAQuarterTurnAreRefusedBeforeAnyWork) {
   const PlannerRegistry registry = Registry();
   const Scenario s = testing::ThesisScenarios(3, 1, 5).front();

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/core/sense.h"
 #include "sensepath/core/unit_frame.h"
 #include "sensepath/discrete/optimal.h"
 #include "sensepath/dubins/dubins_path.h"
@@ -67,9 +68,12 @@ void AddProbes(const Problem& problem, const Pose& from, int count, const std::v
 }
 
 // The seed of an open path: where the path of the exact tree search (at the run's step) first
-// senses each target, a little past it (1e-6 turning radii) so that rounding in the Dubins legs
-// that end there cannot leave the target unsensed. Empty when the tree search serves no such
-// path in its time.
+// holds each target 1e-6 turning radii inside its sensing set (a negative slack of sensing), so
+// that rounding in the Dubins leg that ends there, and the scenario's own sensing slack in its
+// own unit, cannot leave the target unsensed. Poses on the path itself keep the legs between
+// them no longer than the path: moving them onto the set's boundary instead, sideways, makes a
+// leg between two nearby poses a loop. Empty when the tree search serves no such path in its
+// time, or when its path only grazes a target.
 std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
   if (!(time_s > 0.0)) return {};
   // A step table 4x coarser than optimal's own (cells of 0.04 Rt) builds in a few tens of
@@ -83,14 +87,22 @@ std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options,
   seed.record_trace = false;
   const PlanResult r = tree.Plan(problem.scenario(), seed);
   if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) return {};
+  const std::vector<std::optional<double>> inside = Sense(problem.scenario(), r.path, -1e-6 * problem.rho());
+  std::vector<int> order;
+  for (int i = 0; i < problem.size(); ++i) {
+    if (!inside[i] && !problem.start_senses(i)) return {};
+    order.push_back(i);
+  }
+  auto at = [&](int i) { return problem.start_senses(i) ? 0.0 : *inside[i]; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return at(a) < at(b); });
   std::vector<Sample> samples;
-  for (const Visit& v : r.visits) {
-    if (problem.start_senses(v.target)) {
-      samples.push_back({v.target, problem.start().heading, 0.0, true, problem.start()});
+  for (int i : order) {
+    if (problem.start_senses(i)) {
+      samples.push_back({i, problem.start().heading, 0.0, true, problem.start()});
       continue;
     }
-    const Pose q = r.path.PoseAt(std::min(r.path.length(), v.s + 1e-6 * problem.rho()));
-    samples.push_back({v.target, q.heading, problem.BoundaryParameter(v.target, q), false, q});
+    const Pose q = r.path.PoseAt(*inside[i]);
+    samples.push_back({i, q.heading, problem.BoundaryParameter(i, q), false, q});
   }
   return samples;
 }

@@ -141,10 +141,12 @@ double ThreeTurns(const Polar& w, const Box& box, double rho, bool right_outer) 
   const Interval& a = box.a;
   const Interval& b = box.b;
   // The middle arc is RLR's mod(pi - 2 sigma eps), LRL's mod(pi + 2 sigma eps). A shortest path's
-  // middle arc is longer than pi (Dubins 1957), so only the side that makes it pi + 2 eps counts:
-  // the other side's paths are never shorter than some path of the six words.
+  // middle arc is longer than pi and shorter than 2 pi (Dubins 1957), so only the side that makes
+  // it pi + 2 eps counts, and its length is pi + 2 eps itself, not reduced mod 2 pi (eps = pi/2,
+  // coincident outer circles, is a full loop that one arc beats): the other paths are never
+  // shorter than some path of the six words.
   const double sigma = right_outer ? -1.0 : 1.0;
-  const double middle = ModLow(kPi + 2.0 * e.lo, kPi + 2.0 * e.hi);
+  const double middle = std::max(0.0, kPi + 2.0 * e.lo - kAngleSlack);
   if (w.full) return rho * middle;
   // a12 = angle(w) + sigma eps, a23 = angle(w) - sigma eps.
   const Interval plus{w.angle.lo + e.lo, w.angle.hi + e.hi};

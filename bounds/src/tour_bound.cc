@@ -271,13 +271,14 @@ class Relaxation {
     const int ne = options_.edge_pieces;
     for (int e = 0; e < edges; ++e) {
       // In the body frame a fixed target moves at db/ds = (-1 + u b_y, -u b_x) with turn rate
-      // |u| <= 1/rho, so it crosses edge e (outward normal n) inward only where
-      // n_x <= |u| |n_x b_y - n_y b_x| for some |u| <= 1/rho; the cross product is linear along
-      // the edge, largest at a vertex. Edges no target can enter through (the thesis
-      // rectangle's rear edge) hold no first sensing.
+      // |u| <= 1/rho, so it crosses edge e (outward normal n) inward, db/ds . n < 0, only where
+      // -n_x + u (n_x b_y - n_y b_x) < 0 for some |u| <= 1/rho, i.e. -n_x < |n_x b_y - n_y b_x| / rho;
+      // the cross product is linear along the edge, largest in magnitude at a vertex. Edges no
+      // target can enter through (the thesis rectangle's rear edge, n = (-1, 0)) hold no first
+      // sensing; the front edge (n = (1, 0)) is where a target ahead enters.
       const Eigen::Vector2d& n = normals[e];
       const auto cross = [&n](const Eigen::Vector2d& b) { return std::abs(n.x() * b.y() - n.y() * b.x()); };
-      if (n.x() > std::max(cross(v[e]), cross(v[(e + 1) % edges])) / rho_ * (1.0 + 1e-9) + 1e-12)
+      if (-n.x() > std::max(cross(v[e]), cross(v[(e + 1) % edges])) / rho_ * (1.0 + 1e-9) + 1e-12)
         continue;
       for (int a = 0; a < ne; ++a)
         for (int h = 0; h < nh; ++h) {

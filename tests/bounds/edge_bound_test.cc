@@ -78,6 +78,33 @@ TEST(EdgeBound, PointCellsGiveThePointToPointDubinsLength) {
   }
 }
 
+TEST(EdgeBound, EndOnTheStartsTurningCircleIsOneArc) {
+  // The end configuration on the start's own turning circle: the outer circles of LRL (RLR)
+  // coincide, and the shortest path is the one arc, of length rho mod_2pi(+-(b - a)); a CCC
+  // word there is a full loop more and may not pull the bound down.
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 400; ++i) {
+      const double side = i % 2 ? 1.0 : -1.0;  // left, right
+      const Pose from{rho * ang(rng), rho * ang(rng), ang(rng)};
+      const double turn = 0.5 + (kTwoPi - 1.0) * (ang(rng) + kPi) / kTwoPi;  // away from 0, 2 pi
+      const Eigen::Vector2d centre =
+          from.position() + side * rho * Eigen::Vector2d(-std::sin(from.heading), std::cos(from.heading));
+      const double to_heading = from.heading + side * turn + kTwoPi * (i % 3 - 1);
+      const Eigen::Vector2d to =
+          centre - side * rho * Eigen::Vector2d(-std::sin(to_heading), std::cos(to_heading));
+      const Pose end{to.x(), to.y(), to_heading};
+      const double exact = DubinsShortestLength(from, end, rho);
+      ASSERT_NEAR(exact, rho * turn, 1e-6 * rho) << i;
+      const Cell a{from.position(), 0.0, from.heading, 0.0}, b{to, 0.0, to_heading, 0.0};
+      const double lb = IntervalLowerBound(a, b, rho);
+      ASSERT_LE(lb, exact + 1e-9 * rho) << i;
+      ASSERT_NEAR(lb, exact, 1e-5 * rho) << i;
+    }
+  }
+}
+
 TEST(EdgeBound, NeverAboveTheSampledMinimumOverTheCells) {
   std::mt19937_64 rng(12);
   const double rho = 1.0;

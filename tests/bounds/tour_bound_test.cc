@@ -128,6 +128,25 @@ TEST(TourBound, NeverAboveABruteForceGridOptimumOnTinyInstances) {
   }
 }
 
+TEST(TourBound, NeverAboveTheStraightPathToATargetJustAhead) {
+  // A target 10 units ahead of the front edge of a short, wide footprint is sensed by flying 10
+  // straight, where it enters through the front edge; an entry through the sides (1000 across)
+  // or the rear edge (110 ahead) is farther, so a bound that left out the front edge would pass 10.
+  for (const double heading : {0.0, 2.0}) {
+    Scenario s;
+    s.vehicle.turn_radius = 1700.0;
+    s.sensor = Footprint::Rectangle(100.0, 2000.0);
+    s.start = {30.0, -20.0, heading};
+    s.targets = {s.start.position() + 60.0 * Eigen::Vector2d(std::cos(heading), std::sin(heading))};
+    TourBoundOptions o;
+    o.max_rounds = 200;
+    const TourBound b = TourLowerBound(s, o, 10.0);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    EXPECT_LE(b.lower_bound, 10.0 * (1.0 + 1e-9)) << heading;
+    EXPECT_GT(b.lower_bound, 5.0) << heading;
+  }
+}
+
 TEST(TourBound, NeverDecreasesUnderRefinement) {
   for (const Scenario& s : SmallScenarios()) {
     double previous = 0.0;

@@ -24,7 +24,10 @@
 //         psi = angle(w) +- asin(2 rho / |w|).
 //       - CCC: exists when |w| <= 4 rho; the middle circle sits at 2 rho from both, at angle
 //         angle(w) +- acos(|w| / 4 rho) from w, on either side (both are taken); the three arcs
-//         follow from the tangent points' headings.
+//         follow from the tangent points' headings. The middle arc of a shortest CCC path turns
+//         more than pi and less than 2 pi (Dubins 1957), so it is pi + 2 acos(|w| / 4 rho) itself,
+//         never reduced mod 2 pi: at least pi, even where the outer circles coincide (|w| = 0,
+//         where the CCC word would be a full loop plus one arc, which the one arc beats).
 //     Every term is a monotone or interval-evaluated function of those intervals, each treated
 //     as independent of the others (a superset of the true joint range), and the least value of
 //     mod_2pi over an interval containing a multiple of 2 pi is 0. Intervals are widened by

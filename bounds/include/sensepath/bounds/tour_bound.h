@@ -9,8 +9,8 @@
 // relaxation). Every other target is first sensed where P enters S_i from outside, on the
 // boundary of S_i: for a footprint, with the target on an edge it can cross inward (in the body
 // frame the target moves at (-1 + u b_y, -u b_x) for turn rate |u| <= 1/rho, so an edge whose
-// outward normal n has n_x > max |n x b| / rho over the edge, the thesis rectangle's rear
-// edge, is never crossed inward); for a disk
+// outward normal n has -n_x >= max |n x b| / rho over the edge, the thesis rectangle's rear
+// edge (n = (-1, 0)), is never crossed inward); for a disk
 // (sensor or region), on its circle with the heading pointing into it or along it (the distance
 // to the centre does not grow there). The entries occur along P in some order, and the piece of
 // P between two consecutive entries is a path between them, so |P| >= the sum of the Dubins

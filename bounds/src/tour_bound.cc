@@ -191,20 +191,26 @@ class Relaxation {
     bool complete = false;   // the search finished (lower is the relaxed optimum)
     bool stopped_by_time = false;
     std::vector<int> pieces;  // the relaxed optimum's (or best partial) pieces, start excluded
+    std::vector<int> hopeless;  // cells every relaxed tour through which is >= the upper bound
   };
+
+  // Drops cells no relaxed tour below the upper bound passes through (header).
+  void Drop(const std::vector<int>& cells) {
+    for (const int c : cells) pieces_[c].alive = false;
+  }
 
   // The relaxed generalized TSP by best-first search over (first piece, visited sets, last
   // piece) with an admissible completion bound: every set still to visit is entered once, by
   // an edge no shorter than its least incoming one, and a closed tour's last edge enters the
   // start (or the first set).
-  Solution Solve(const Clock::time_point& deadline) const;
+  Solution Solve(const Clock::time_point& deadline, double upper) const;
 
  private:
   // The same optimum by dynamic programming over (visited sets, last cell) in arrays, for few
   // sets (Held and Karp); a free start runs it once per cell of the set it starts from.
   Solution SolveByDp(const std::vector<std::vector<int>>& members,
                      const std::vector<double>& in_min, double in_start, int first_set,
-                     const Clock::time_point& deadline) const;
+                     const Clock::time_point& deadline, double upper) const;
 
  public:
 
@@ -342,7 +348,8 @@ class Relaxation {
 
 Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& members,
                                            const std::vector<double>& in_min, double in_start,
-                                           int first_set, const Clock::time_point& deadline) const {
+                                           int first_set, const Clock::time_point& deadline,
+                                           double upper) const {
   Solution sol;
   const int m = sets();
   const bool closed = scenario_.closed();
@@ -372,6 +379,13 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   auto at = [n](uint32_t mask, int c) { return (static_cast<size_t>(mask) * n) + c; };
   double best = kInf;
   std::vector<int> best_tour;
+  // through[c]: least g + rest over the states that end at cell c, over every first cell: no
+  // relaxed tour through c is shorter. States are skipped only at g + rest >= max(best, upper)
+  // (rest is consistent: an edge into set k is at least in_min[k]), so a cell whose through
+  // value is below the upper bound has it exactly, and one at or above it has every tour
+  // through it at or above the upper bound.
+  const bool prune = std::isfinite(upper);
+  std::vector<double> through(n, kInf);
   const std::vector<int> firsts =
       first_set >= 0 ? std::vector<int>(members[first_set].begin(), members[first_set].end())
                      : std::vector<int>{start_};
@@ -399,7 +413,8 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
       for (int c = 0; c < n; ++c) {
         if (!(mask >> set_of[c] & 1)) continue;
         const double g = cost[at(mask, c)];
-        if (!(g + rest[mask] < best)) continue;
+        if (!(g + rest[mask] < std::max(best, upper))) continue;
+        if (prune) through[c] = std::min(through[c], g + rest[mask]);
         const int pc = cells[c];
         if (mask == full) {
           const double total = g + (closed ? weights_[pc][first_set >= 0 ? first : start_] : 0.0);
@@ -440,12 +455,15 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   } else {
     sol.lower = best;
     sol.complete = true;
+    if (prune)
+      for (int c = 0; c < n; ++c)
+        if (through[c] >= upper) sol.hopeless.push_back(cells[c]);
   }
   sol.pieces = best_tour;
   return sol;
 }
 
-Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const {
+Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double upper) const {
   Solution sol;
   const int m = sets();
   if (m == 0) {
@@ -477,7 +495,7 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const 
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
   if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates)
-    return SolveByDp(members, in_min, in_start, first_set, deadline);
+    return SolveByDp(members, in_min, in_start, first_set, deadline, upper);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
 
   struct Node {
@@ -612,9 +630,10 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
     relax.ComputeEdges();
-    const auto sol = relax.Solve(deadline);
+    const auto sol = relax.Solve(deadline, upper_bound);
     ++out.rounds;
-    const double lower = std::min(sol.lower, relax.cap());
+    // Cells dropped earlier held no tour below the upper bound, a path's length (header).
+    const double lower = std::min({sol.lower, relax.cap(), upper_bound});
     if (lower > out.lower_bound || out.progress.empty()) {
       out.lower_bound = std::max(out.lower_bound, lower);
       out.order.clear();
@@ -648,6 +667,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.message = "bound: max_rounds reached";
       break;
     }
+    relax.Drop(sol.hopeless);
     relax.TightenAlong(sol.pieces);
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;

@@ -50,23 +50,34 @@ TourBoundOptions Quick() {
 }
 
 TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
+  // Without an upper bound, and with the longest planner path as one (which lets the bound drop
+  // cells that cannot hold a path shorter than it): never above any planner's path.
   const auto registry = experiments::BuiltinRegistry();
   int compared = 0;
   for (const Scenario& s : SmallScenarios()) {
-    const TourBound b = TourLowerBound(s, Quick());
-    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    std::vector<std::pair<std::string, double>> lengths;
     for (const auto& e : registry.entries()) {
       if (!e.capabilities.Missing(s).empty()) continue;
       PlanOptions po;
       po.time_limit_s = 0.3;  // the slow optimizers return their best path so far
       const PlanResult r = registry.Create(e.name)->Plan(s, po);
-      if (!r.usable()) continue;
-      ++compared;
-      // Planners sense with a 1e-6 slack on the footprint's edges (core/sense.h).
-      EXPECT_LE(b.lower_bound, r.length * (1.0 + 1e-9) + 1e-5) << e.name << " on " << s.id;
+      if (r.usable()) lengths.emplace_back(e.name, r.length);
+    }
+    ASSERT_FALSE(lengths.empty()) << s.id;
+    double longest = 0.0;
+    for (const auto& [name, length] : lengths) longest = std::max(longest, length);
+    TourBoundOptions o = Quick();
+    o.max_rounds = 200;
+    for (const TourBound& b : {TourLowerBound(s, Quick()), TourLowerBound(s, o, longest)}) {
+      ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+      for (const auto& [name, length] : lengths) {
+        ++compared;
+        // Planners sense with a 1e-6 slack on the footprint's edges (core/sense.h).
+        EXPECT_LE(b.lower_bound, length * (1.0 + 1e-9) + 1e-5) << name << " on " << s.id;
+      }
     }
   }
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(compared, 80);
 }
 
 // The shortest chain of Dubins paths from the start through one grid configuration on the

@@ -29,6 +29,14 @@
 // when stopped early) is therefore a lower bound. Refinement splits the cells of the relaxed
 // optimum; a child cell's edges keep at least their parent's bound, so the bound never
 // decreases.
+// With an upper bound U, the length of a path that senses every target, cells are also dropped
+// when every relaxed tour through them is at least U (the dynamic programme's least cost of
+// reaching the cell plus an admissible completion, each unvisited set entered by its least
+// incoming edge), and the bound is min(relaxed optimum over the cells kept, U). Valid: take an
+// optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
+// most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
+// Either way the bound is at most |P|; it never decreases, since dropping cells only removes
+// tours.
 
 #include <limits>
 #include <string>
@@ -78,7 +86,9 @@ struct TourBound {
 };
 
 /// Lower bound for `scenario`, refined until the gap to `upper_bound` closes, `time_limit_s`
-/// passes, or a limit of `options` is reached. Never throws.
+/// passes, or a limit of `options` is reached. `upper_bound` must be the length of a path that
+/// senses every target (or infinity): the bound never exceeds it, and cells that cannot hold a
+/// shorter path are dropped (header). Never throws.
 TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options = {},
                          double upper_bound = std::numeric_limits<double>::infinity(),
                          double time_limit_s = std::numeric_limits<double>::infinity());

@@ -117,20 +117,24 @@ double SameSide(const Polar& w, const Box& box, double rho, bool left) {
 
 double Mixed(const Polar& w, const Box& box, double rho, bool left_first) {
   if (w.norm_hi < 2.0 * rho) return kInf;
-  const double dlo = std::max(w.norm_lo, 2.0 * rho), dhi = w.norm_hi;
+  const double dlo = std::max(w.norm_lo, 2.0 * rho);
   const double straight = std::sqrt(std::max(0.0, dlo * dlo - 4.0 * rho * rho));
   if (w.full) return straight;
+  // s = asin(2 rho / |w|) <= s_hi; the straight is 2 rho cot(s), and each turn is mod(x + s)
+  // with x = angle(w) - a, angle(w) - b (LSR: psi = angle(w) + s, turns mod(psi - a),
+  // mod(psi - b)) or a - angle(w), b - angle(w) (RSL: psi = angle(w) - s, turns mod(a - psi),
+  // mod(b - psi)). For fixed x, 2 cot(s) + mod(x1 + s) + mod(x2 + s) has slope at most
+  // 2 - 2 / sin^2(s) <= 0 and jumps only down, so it is least at s = s_hi (|w| least): straight
+  // and turns are bounded together there (near |w| = 2 rho the straight shrinks as fast as the
+  // turns grow).
   const double s_hi = std::asin(std::min(1.0, 2.0 * rho / dlo));
-  const double s_lo = std::asin(std::min(1.0, 2.0 * rho / dhi));
+  const auto turn = [s_hi](double xlo, double xhi) { return ModLow(xlo + s_hi, xhi + s_hi); };
   const Interval& a = box.a;
   const Interval& b = box.b;
-  if (left_first) {  // LSR: psi = angle(w) + asin(2 rho / |w|); turns mod(psi - a), mod(psi - b)
-    const Interval p{w.angle.lo + s_lo, w.angle.hi + s_hi};
-    return straight + rho * (ModLow(p.lo - a.hi, p.hi - a.lo) + ModLow(p.lo - b.hi, p.hi - b.lo));
-  }
-  // RSL: psi = angle(w) - asin(2 rho / |w|); turns mod(a - psi), mod(b - psi)
-  const Interval p{w.angle.lo - s_hi, w.angle.hi - s_lo};
-  return straight + rho * (ModLow(a.lo - p.hi, a.hi - p.lo) + ModLow(b.lo - p.hi, b.hi - p.lo));
+  const Interval& p = w.angle;
+  if (left_first)  // LSR
+    return straight + rho * (turn(p.lo - a.hi, p.hi - a.lo) + turn(p.lo - b.hi, p.hi - b.lo));
+  return straight + rho * (turn(a.lo - p.hi, a.hi - p.lo) + turn(b.lo - p.hi, b.hi - p.lo));  // RSL
 }
 
 double ThreeTurns(const Polar& w, const Box& box, double rho, bool right_outer) {

@@ -125,6 +125,34 @@ TEST(EdgeBound, NeverAboveTheSampledMinimumOverTheCells) {
   EXPECT_GT(tight, 150);
 }
 
+// The pose after `length` along a left turn (+1), straight (0) or right turn (-1).
+Pose Advance(const Pose& p, int turn, double length, double rho) {
+  if (turn == 0) return {p.x + length * std::cos(p.heading), p.y + length * std::sin(p.heading), p.heading};
+  const double dh = turn * length / rho;
+  return {p.x + turn * rho * (std::sin(p.heading + dh) - std::sin(p.heading)),
+          p.y - turn * rho * (std::cos(p.heading + dh) - std::cos(p.heading)), p.heading + dh};
+}
+
+TEST(EdgeBound, NeverAboveTheSampledMinimumNearMixedWordsEdgeOfExistence) {
+  // Cells around the end of an LSR or RSL path with a short straight, where the circles' centres
+  // are near 2 rho apart and straight and turns change fast and in opposite directions.
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double rho = 1.0;
+  for (int i = 0; i < 300; ++i) {
+    const int first = i % 2 ? 1 : -1;
+    Pose end = Advance({0.0, 0.0, 0.0}, first, rho * (0.2 + 2.5 * unit(rng)), rho);
+    end = Advance(end, 0, 0.15 * rho * unit(rng), rho);
+    end = Advance(end, -first, rho * (0.2 + 2.5 * unit(rng)), rho);
+    Cell a{{0.0, 0.0}, 0.0, 0.0, 0.0};
+    if (i % 3 == 0) a = {{0.0, 0.0}, 0.03 * rho, -0.05, 0.1};
+    const double width = 0.2 * unit(rng);
+    const Cell b{end.position(), 0.05 * rho * unit(rng), end.heading - 0.5 * width, width};
+    ASSERT_LE(EdgeLowerBound(a, b, rho), SampledMinimum(a, b, rho, 3, 12, 9) + 1e-9) << i;
+    ASSERT_LE(IntervalLowerBound(a, b, rho), SampledMinimum(a, b, rho, 3, 12, 9) + 1e-9) << i;
+  }
+}
+
 TEST(EdgeBound, NeverAboveTheSampledMinimumForLargeCells) {
   // Whole heading circles and disks of a few turn radii, where every word's existence changes
   // inside the box.

@@ -21,7 +21,11 @@
 //         mod_2pi(+-(psi - theta0)) and mod_2pi(+-(theta1 - psi)); their sum is also at least
 //         mod_2pi(+-(theta1 - theta0)), which covers w = 0 (the word is one arc).
 //       - CSC, mixed sides: exists when |w| >= 2 rho; straight = sqrt(|w|^2 - 4 rho^2),
-//         psi = angle(w) +- asin(2 rho / |w|).
+//         psi = angle(w) +- asin(2 rho / |w|). With s = asin(2 rho / |w|) the straight is
+//         2 rho cot(s) and each turn mod(x + s) for an x independent of |w|; mod(x + s) rises
+//         with slope 1 in s and jumps only down, and 2 cot(s) falls with slope <= -2, so their
+//         sum is non-increasing in s: straight and turns are bounded together at the least |w|
+//         (the largest s), where the straight shrinks as fast as the turns grow.
 //       - CCC: exists when |w| <= 4 rho; the middle circle sits at 2 rho from both, at angle
 //         angle(w) +- acos(|w| / 4 rho) from w, on either side (both are taken); the three arcs
 //         follow from the tangent points' headings. The middle arc of a shortest CCC path turns

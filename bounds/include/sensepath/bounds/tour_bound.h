@@ -36,7 +36,8 @@
 // optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
 // most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
 // Either way the bound is at most |P|; it never decreases, since dropping cells only removes
-// tours.
+// tours. (A planner's path senses with the 1e-6 slack of core/sense.h, so with its length as U
+// the bound holds to that slack.)
 
 #include <limits>
 #include <string>

@@ -44,6 +44,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Sets up to which the relaxed tour is solved by dynamic programming in arrays (2^m x cells).
 constexpr int kDpMaxSets = 12;
 constexpr int64_t kDpMaxStates = int64_t{1} << 24;
+// A free start's per-cell runs skip states this fraction above the best tour so far, so that
+// each run leaves its cell a bound that later rounds can skip it by.
+constexpr double kFirstMargin = 0.01;
 
 // One target's sensing set: a disk of positions (any heading) or a footprint seen from the
 // target.
@@ -61,6 +64,8 @@ struct Piece {
   double h0 = 0.0, h1 = 0.0;  // headings
   int parent = -1;
   bool alive = true;
+  // A free start's first set: no relaxed tour starting at this cell is shorter (SolveByDp).
+  double first_lb = 0.0;
   Cell cell;
 };
 
@@ -192,7 +197,12 @@ class Relaxation {
     bool stopped_by_time = false;
     std::vector<int> pieces;  // the relaxed optimum's (or best partial) pieces, start excluded
     std::vector<int> hopeless;  // cells every relaxed tour through which is >= the upper bound
+    std::vector<std::pair<int, double>> first_lb;  // free start: new Piece::first_lb values
   };
+
+  void RaiseFirstBounds(const std::vector<std::pair<int, double>>& bounds) {
+    for (const auto& [c, lb] : bounds) pieces_[c].first_lb = std::max(pieces_[c].first_lb, lb);
+  }
 
   // Drops cells no relaxed tour below the upper bound passes through (header).
   void Drop(const std::vector<int>& cells) {
@@ -379,21 +389,32 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   auto at = [n](uint32_t mask, int c) { return (static_cast<size_t>(mask) * n) + c; };
   double best = kInf;
   std::vector<int> best_tour;
-  // through[c]: least g + rest over the states that end at cell c, over every first cell: no
+  // With a given start, through[c]: least g + rest over the states that end at cell c: no
   // relaxed tour through c is shorter. States are skipped only at g + rest >= max(best, upper)
   // (rest is consistent: an edge into set k is at least in_min[k]), so a cell whose through
   // value is below the upper bound has it exactly, and one at or above it has every tour
   // through it at or above the upper bound.
-  const bool prune = std::isfinite(upper);
+  const bool prune = std::isfinite(upper) && first_set < 0;
   std::vector<double> through(n, kInf);
-  const std::vector<int> firsts =
+  // A free start runs the programme once per cell of its first set, in the order of their
+  // first_lb; a cell whose first_lb is at least the best tour so far holds no shorter tour, nor
+  // do the cells after it. Each run skips states at g + rest >= (1 + kFirstMargin) best, so every
+  // tour from its cell is at least min(the best it found, that threshold at its end: the
+  // threshold only falls), the cell's new first_lb, which holds for its children (a child's
+  // tours are no shorter than its parent's).
+  std::vector<int> firsts =
       first_set >= 0 ? std::vector<int>(members[first_set].begin(), members[first_set].end())
                      : std::vector<int>{start_};
+  std::stable_sort(firsts.begin(), firsts.end(),
+                   [this](int x, int y) { return pieces_[x].first_lb < pieces_[y].first_lb; });
+  const auto threshold = [&] { return prune ? std::max(best, upper) : best * (1.0 + kFirstMargin); };
   for (const int first : firsts) {
+    if (first_set >= 0 && !(pieces_[first].first_lb < best)) break;
     if (Clock::now() > deadline) {
       sol.stopped_by_time = true;
       break;
     }
+    double run_best = kInf;
     std::fill(cost.begin(), cost.end(), kInf);
     uint32_t first_mask = 0;
     if (first_set >= 0) {
@@ -413,11 +434,12 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
       for (int c = 0; c < n; ++c) {
         if (!(mask >> set_of[c] & 1)) continue;
         const double g = cost[at(mask, c)];
-        if (!(g + rest[mask] < std::max(best, upper))) continue;
+        if (!(g + rest[mask] < threshold())) continue;
         if (prune) through[c] = std::min(through[c], g + rest[mask]);
         const int pc = cells[c];
         if (mask == full) {
           const double total = g + (closed ? weights_[pc][first_set >= 0 ? first : start_] : 0.0);
+          run_best = std::min(run_best, total);
           if (total < best) {
             best = total;
             best_tour.clear();
@@ -447,6 +469,7 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
         }
       }
     }
+    if (first_set >= 0) sol.first_lb.emplace_back(first, std::min(run_best, threshold()));
   }
   if (sol.stopped_by_time) {
     // Some first cells were not searched: the least completion bound over them is what is
@@ -668,6 +691,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       break;
     }
     relax.Drop(sol.hopeless);
+    relax.RaiseFirstBounds(sol.first_lb);
     relax.TightenAlong(sol.pieces);
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;

@@ -158,6 +158,62 @@ TEST(TourBound, NeverAboveTheStraightPathToATargetJustAhead) {
   }
 }
 
+// The shortest closed chain of Dubins paths through one grid configuration on the boundary of
+// each disk region, over every order, starting anywhere: a closed tour that senses every
+// target, so no shorter than the optimum of the free-start problem.
+double BruteForceFreeTour(const Scenario& s, int angles, int headings) {
+  const double rho = s.vehicle.turn_radius;
+  std::vector<std::vector<Pose>> grid(s.targets.size());
+  for (size_t i = 0; i < s.targets.size(); ++i)
+    for (int a = 0; a < angles; ++a)
+      for (int h = 0; h < headings; ++h) {
+        const double phi = kTwoPi * a / angles;
+        grid[i].push_back({s.targets[i].x() + s.region(i) * std::cos(phi),
+                           s.targets[i].y() + s.region(i) * std::sin(phi), kTwoPi * h / headings});
+      }
+  std::vector<int> order(s.targets.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  double best = std::numeric_limits<double>::infinity();
+  do {  // order[0] = 0: a cycle may start at any of its sets
+    for (const Pose& first : grid[0]) {
+      std::vector<double> cost = {0.0};
+      std::vector<Pose> at = {first};
+      for (size_t k = 1; k < order.size(); ++k) {
+        std::vector<double> next(grid[order[k]].size(), std::numeric_limits<double>::infinity());
+        for (size_t j = 0; j < next.size(); ++j)
+          for (size_t i = 0; i < cost.size(); ++i)
+            next[j] = std::min(next[j], cost[i] + DubinsShortestLength(at[i], grid[order[k]][j], rho));
+        cost = next;
+        at = grid[order[k]];
+      }
+      for (size_t i = 0; i < cost.size(); ++i)
+        best = std::min(best, cost[i] + DubinsShortestLength(at[i], first, rho));
+    }
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+TEST(TourBound, FreeStartNeverAboveABruteForceGridTour) {
+  for (int k = 0; k < 3; ++k) {
+    Scenario s;
+    s.vehicle.turn_radius = 1.0;
+    s.tour = Tour::kClosed;
+    s.free_start = true;
+    s.targets = {{0.0, 0.0}, {3.0 + 0.5 * k, 0.5 - 0.4 * k}, {1.0 - 0.3 * k, 2.5}};
+    s.regions = {0.4, 0.3 + 0.1 * k, 0.5};
+    const double grid = BruteForceFreeTour(s, 12, 12);
+    TourBoundOptions o;
+    o.max_rounds = 150;
+    for (const double upper : {std::numeric_limits<double>::infinity(), grid}) {
+      const TourBound b = TourLowerBound(s, o, upper);
+      ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+      EXPECT_LE(b.lower_bound, grid + 1e-9) << k;
+      EXPECT_GT(b.lower_bound, 0.5 * grid) << k;
+      std::printf("free start %d: lower %.4f, grid tour %.4f\n", k, b.lower_bound, grid);
+    }
+  }
+}
+
 TEST(TourBound, NeverDecreasesUnderRefinement) {
   for (const Scenario& s : SmallScenarios()) {
     double previous = 0.0;

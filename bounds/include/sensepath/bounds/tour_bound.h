@@ -29,10 +29,16 @@
 // when stopped early) is therefore a lower bound. Refinement splits the cells of the relaxed
 // optimum; a child cell's edges keep at least their parent's bound, so the bound never
 // decreases.
-// With an upper bound U, the length of a path that senses every target, cells are also dropped
-// when every relaxed tour through them is at least U (the dynamic programme's least cost of
-// reaching the cell plus an admissible completion, each unvisited set entered by its least
-// incoming edge), and the bound is min(relaxed optimum over the cells kept, U). Valid: take an
+// For a free start the relaxed tour is solved once per cell f of one set (the tour's first),
+// each run skipping states at g + h >= T, T a margin above the best tour so far (h the
+// admissible completion): every tour from f is then at least min(the best found from f, T at the
+// run's end), since T only falls. That value stays a bound on every tour from f, and from its
+// children, in later rounds (edges only rise, cells only shrink), so a later round skips the
+// cells whose bound is at least its best tour so far: the relaxed optimum is unchanged.
+// With an upper bound U, the length of a path that senses every target, the bound is
+// min(relaxed optimum, U), and with a given start cells are also dropped when every relaxed
+// tour through them is at least U (the dynamic programme's least cost of reaching the cell plus
+// an admissible completion, each unvisited set entered by its least incoming edge). Valid: take an
 // optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
 // most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
 // Either way the bound is at most |P|; it never decreases, since dropping cells only removes

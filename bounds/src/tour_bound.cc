@@ -44,6 +44,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Sets up to which the relaxed tour is solved by dynamic programming in arrays (2^m x cells).
 constexpr int kDpMaxSets = 12;
 constexpr int64_t kDpMaxStates = int64_t{1} << 24;
+// A free start's per-cell runs skip states this fraction above the best tour so far, so that
+// each run leaves its cell a bound that later rounds can skip it by.
+constexpr double kFirstMargin = 0.01;
 
 // One target's sensing set: a disk of positions (any heading) or a footprint seen from the
 // target.
@@ -61,6 +64,8 @@ struct Piece {
   double h0 = 0.0, h1 = 0.0;  // headings
   int parent = -1;
   bool alive = true;
+  // A free start's first set: no relaxed tour starting at this cell is shorter (SolveByDp).
+  double first_lb = 0.0;
   Cell cell;
 };
 
@@ -191,20 +196,31 @@ class Relaxation {
     bool complete = false;   // the search finished (lower is the relaxed optimum)
     bool stopped_by_time = false;
     std::vector<int> pieces;  // the relaxed optimum's (or best partial) pieces, start excluded
+    std::vector<int> hopeless;  // cells every relaxed tour through which is >= the upper bound
+    std::vector<std::pair<int, double>> first_lb;  // free start: new Piece::first_lb values
   };
+
+  void RaiseFirstBounds(const std::vector<std::pair<int, double>>& bounds) {
+    for (const auto& [c, lb] : bounds) pieces_[c].first_lb = std::max(pieces_[c].first_lb, lb);
+  }
+
+  // Drops cells no relaxed tour below the upper bound passes through (header).
+  void Drop(const std::vector<int>& cells) {
+    for (const int c : cells) pieces_[c].alive = false;
+  }
 
   // The relaxed generalized TSP by best-first search over (first piece, visited sets, last
   // piece) with an admissible completion bound: every set still to visit is entered once, by
   // an edge no shorter than its least incoming one, and a closed tour's last edge enters the
   // start (or the first set).
-  Solution Solve(const Clock::time_point& deadline) const;
+  Solution Solve(const Clock::time_point& deadline, double upper) const;
 
  private:
   // The same optimum by dynamic programming over (visited sets, last cell) in arrays, for few
   // sets (Held and Karp); a free start runs it once per cell of the set it starts from.
   Solution SolveByDp(const std::vector<std::vector<int>>& members,
                      const std::vector<double>& in_min, double in_start, int first_set,
-                     const Clock::time_point& deadline) const;
+                     const Clock::time_point& deadline, double upper) const;
 
  public:
 
@@ -271,13 +287,14 @@ class Relaxation {
     const int ne = options_.edge_pieces;
     for (int e = 0; e < edges; ++e) {
       // In the body frame a fixed target moves at db/ds = (-1 + u b_y, -u b_x) with turn rate
-      // |u| <= 1/rho, so it crosses edge e (outward normal n) inward only where
-      // n_x <= |u| |n_x b_y - n_y b_x| for some |u| <= 1/rho; the cross product is linear along
-      // the edge, largest at a vertex. Edges no target can enter through (the thesis
-      // rectangle's rear edge) hold no first sensing.
+      // |u| <= 1/rho, so it crosses edge e (outward normal n) inward, db/ds . n < 0, only where
+      // -n_x + u (n_x b_y - n_y b_x) < 0 for some |u| <= 1/rho, i.e. -n_x < |n_x b_y - n_y b_x| / rho;
+      // the cross product is linear along the edge, largest in magnitude at a vertex. Edges no
+      // target can enter through (the thesis rectangle's rear edge, n = (-1, 0)) hold no first
+      // sensing; the front edge (n = (1, 0)) is where a target ahead enters.
       const Eigen::Vector2d& n = normals[e];
       const auto cross = [&n](const Eigen::Vector2d& b) { return std::abs(n.x() * b.y() - n.y() * b.x()); };
-      if (n.x() > std::max(cross(v[e]), cross(v[(e + 1) % edges])) / rho_ * (1.0 + 1e-9) + 1e-12)
+      if (-n.x() > std::max(cross(v[e]), cross(v[(e + 1) % edges])) / rho_ * (1.0 + 1e-9) + 1e-12)
         continue;
       for (int a = 0; a < ne; ++a)
         for (int h = 0; h < nh; ++h) {
@@ -341,7 +358,8 @@ class Relaxation {
 
 Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& members,
                                            const std::vector<double>& in_min, double in_start,
-                                           int first_set, const Clock::time_point& deadline) const {
+                                           int first_set, const Clock::time_point& deadline,
+                                           double upper) const {
   Solution sol;
   const int m = sets();
   const bool closed = scenario_.closed();
@@ -371,14 +389,32 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   auto at = [n](uint32_t mask, int c) { return (static_cast<size_t>(mask) * n) + c; };
   double best = kInf;
   std::vector<int> best_tour;
-  const std::vector<int> firsts =
+  // With a given start, through[c]: least g + rest over the states that end at cell c: no
+  // relaxed tour through c is shorter. States are skipped only at g + rest >= max(best, upper)
+  // (rest is consistent: an edge into set k is at least in_min[k]), so a cell whose through
+  // value is below the upper bound has it exactly, and one at or above it has every tour
+  // through it at or above the upper bound.
+  const bool prune = std::isfinite(upper) && first_set < 0;
+  std::vector<double> through(n, kInf);
+  // A free start runs the programme once per cell of its first set, in the order of their
+  // first_lb; a cell whose first_lb is at least the best tour so far holds no shorter tour, nor
+  // do the cells after it. Each run skips states at g + rest >= (1 + kFirstMargin) best, so every
+  // tour from its cell is at least min(the best it found, that threshold at its end: the
+  // threshold only falls), the cell's new first_lb, which holds for its children (a child's
+  // tours are no shorter than its parent's).
+  std::vector<int> firsts =
       first_set >= 0 ? std::vector<int>(members[first_set].begin(), members[first_set].end())
                      : std::vector<int>{start_};
+  std::stable_sort(firsts.begin(), firsts.end(),
+                   [this](int x, int y) { return pieces_[x].first_lb < pieces_[y].first_lb; });
+  const auto threshold = [&] { return prune ? std::max(best, upper) : best * (1.0 + kFirstMargin); };
   for (const int first : firsts) {
+    if (first_set >= 0 && !(pieces_[first].first_lb < best)) break;
     if (Clock::now() > deadline) {
       sol.stopped_by_time = true;
       break;
     }
+    double run_best = kInf;
     std::fill(cost.begin(), cost.end(), kInf);
     uint32_t first_mask = 0;
     if (first_set >= 0) {
@@ -398,10 +434,12 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
       for (int c = 0; c < n; ++c) {
         if (!(mask >> set_of[c] & 1)) continue;
         const double g = cost[at(mask, c)];
-        if (!(g + rest[mask] < best)) continue;
+        if (!(g + rest[mask] < threshold())) continue;
+        if (prune) through[c] = std::min(through[c], g + rest[mask]);
         const int pc = cells[c];
         if (mask == full) {
           const double total = g + (closed ? weights_[pc][first_set >= 0 ? first : start_] : 0.0);
+          run_best = std::min(run_best, total);
           if (total < best) {
             best = total;
             best_tour.clear();
@@ -431,6 +469,7 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
         }
       }
     }
+    if (first_set >= 0) sol.first_lb.emplace_back(first, std::min(run_best, threshold()));
   }
   if (sol.stopped_by_time) {
     // Some first cells were not searched: the least completion bound over them is what is
@@ -439,12 +478,15 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   } else {
     sol.lower = best;
     sol.complete = true;
+    if (prune)
+      for (int c = 0; c < n; ++c)
+        if (through[c] >= upper) sol.hopeless.push_back(cells[c]);
   }
   sol.pieces = best_tour;
   return sol;
 }
 
-Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const {
+Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double upper) const {
   Solution sol;
   const int m = sets();
   if (m == 0) {
@@ -476,7 +518,7 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline) const 
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
   if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates)
-    return SolveByDp(members, in_min, in_start, first_set, deadline);
+    return SolveByDp(members, in_min, in_start, first_set, deadline, upper);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
 
   struct Node {
@@ -611,9 +653,10 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
     relax.ComputeEdges();
-    const auto sol = relax.Solve(deadline);
+    const auto sol = relax.Solve(deadline, upper_bound);
     ++out.rounds;
-    const double lower = std::min(sol.lower, relax.cap());
+    // Cells dropped earlier held no tour below the upper bound, a path's length (header).
+    const double lower = std::min({sol.lower, relax.cap(), upper_bound});
     if (lower > out.lower_bound || out.progress.empty()) {
       out.lower_bound = std::max(out.lower_bound, lower);
       out.order.clear();
@@ -647,6 +690,8 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.message = "bound: max_rounds reached";
       break;
     }
+    relax.Drop(sol.hopeless);
+    relax.RaiseFirstBounds(sol.first_lb);
     relax.TightenAlong(sol.pieces);
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;

@@ -78,6 +78,33 @@ TEST(EdgeBound, PointCellsGiveThePointToPointDubinsLength) {
   }
 }
 
+TEST(EdgeBound, EndOnTheStartsTurningCircleIsOneArc) {
+  // The end configuration on the start's own turning circle: the outer circles of LRL (RLR)
+  // coincide, and the shortest path is the one arc, of length rho mod_2pi(+-(b - a)); a CCC
+  // word there is a full loop more and may not pull the bound down.
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 400; ++i) {
+      const double side = i % 2 ? 1.0 : -1.0;  // left, right
+      const Pose from{rho * ang(rng), rho * ang(rng), ang(rng)};
+      const double turn = 0.5 + (kTwoPi - 1.0) * (ang(rng) + kPi) / kTwoPi;  // away from 0, 2 pi
+      const Eigen::Vector2d centre =
+          from.position() + side * rho * Eigen::Vector2d(-std::sin(from.heading), std::cos(from.heading));
+      const double to_heading = from.heading + side * turn + kTwoPi * (i % 3 - 1);
+      const Eigen::Vector2d to =
+          centre - side * rho * Eigen::Vector2d(-std::sin(to_heading), std::cos(to_heading));
+      const Pose end{to.x(), to.y(), to_heading};
+      const double exact = DubinsShortestLength(from, end, rho);
+      ASSERT_NEAR(exact, rho * turn, 1e-6 * rho) << i;
+      const Cell a{from.position(), 0.0, from.heading, 0.0}, b{to, 0.0, to_heading, 0.0};
+      const double lb = IntervalLowerBound(a, b, rho);
+      ASSERT_LE(lb, exact + 1e-9 * rho) << i;
+      ASSERT_NEAR(lb, exact, 1e-5 * rho) << i;
+    }
+  }
+}
+
 TEST(EdgeBound, NeverAboveTheSampledMinimumOverTheCells) {
   std::mt19937_64 rng(12);
   const double rho = 1.0;
@@ -96,6 +123,34 @@ TEST(EdgeBound, NeverAboveTheSampledMinimumOverTheCells) {
   // Sampling is coarse and the default splits few, so the bound is often below the sampled
   // minimum; it is not a trivial bound.
   EXPECT_GT(tight, 150);
+}
+
+// The pose after `length` along a left turn (+1), straight (0) or right turn (-1).
+Pose Advance(const Pose& p, int turn, double length, double rho) {
+  if (turn == 0) return {p.x + length * std::cos(p.heading), p.y + length * std::sin(p.heading), p.heading};
+  const double dh = turn * length / rho;
+  return {p.x + turn * rho * (std::sin(p.heading + dh) - std::sin(p.heading)),
+          p.y - turn * rho * (std::cos(p.heading + dh) - std::cos(p.heading)), p.heading + dh};
+}
+
+TEST(EdgeBound, NeverAboveTheSampledMinimumNearMixedWordsEdgeOfExistence) {
+  // Cells around the end of an LSR or RSL path with a short straight, where the circles' centres
+  // are near 2 rho apart and straight and turns change fast and in opposite directions.
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double rho = 1.0;
+  for (int i = 0; i < 300; ++i) {
+    const int first = i % 2 ? 1 : -1;
+    Pose end = Advance({0.0, 0.0, 0.0}, first, rho * (0.2 + 2.5 * unit(rng)), rho);
+    end = Advance(end, 0, 0.15 * rho * unit(rng), rho);
+    end = Advance(end, -first, rho * (0.2 + 2.5 * unit(rng)), rho);
+    Cell a{{0.0, 0.0}, 0.0, 0.0, 0.0};
+    if (i % 3 == 0) a = {{0.0, 0.0}, 0.03 * rho, -0.05, 0.1};
+    const double width = 0.2 * unit(rng);
+    const Cell b{end.position(), 0.05 * rho * unit(rng), end.heading - 0.5 * width, width};
+    ASSERT_LE(EdgeLowerBound(a, b, rho), SampledMinimum(a, b, rho, 3, 12, 9) + 1e-9) << i;
+    ASSERT_LE(IntervalLowerBound(a, b, rho), SampledMinimum(a, b, rho, 3, 12, 9) + 1e-9) << i;
+  }
 }
 
 TEST(EdgeBound, NeverAboveTheSampledMinimumForLargeCells) {

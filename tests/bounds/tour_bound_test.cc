@@ -50,23 +50,34 @@ TourBoundOptions Quick() {
 }
 
 TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
+  // Without an upper bound, and with the longest planner path as one (which lets the bound drop
+  // cells that cannot hold a path shorter than it): never above any planner's path.
   const auto registry = experiments::BuiltinRegistry();
   int compared = 0;
   for (const Scenario& s : SmallScenarios()) {
-    const TourBound b = TourLowerBound(s, Quick());
-    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    std::vector<std::pair<std::string, double>> lengths;
     for (const auto& e : registry.entries()) {
       if (!e.capabilities.Missing(s).empty()) continue;
       PlanOptions po;
       po.time_limit_s = 0.3;  // the slow optimizers return their best path so far
       const PlanResult r = registry.Create(e.name)->Plan(s, po);
-      if (!r.usable()) continue;
-      ++compared;
-      // Planners sense with a 1e-6 slack on the footprint's edges (core/sense.h).
-      EXPECT_LE(b.lower_bound, r.length * (1.0 + 1e-9) + 1e-5) << e.name << " on " << s.id;
+      if (r.usable()) lengths.emplace_back(e.name, r.length);
+    }
+    ASSERT_FALSE(lengths.empty()) << s.id;
+    double longest = 0.0;
+    for (const auto& [name, length] : lengths) longest = std::max(longest, length);
+    TourBoundOptions o = Quick();
+    o.max_rounds = 200;
+    for (const TourBound& b : {TourLowerBound(s, Quick()), TourLowerBound(s, o, longest)}) {
+      ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+      for (const auto& [name, length] : lengths) {
+        ++compared;
+        // Planners sense with a 1e-6 slack on the footprint's edges (core/sense.h).
+        EXPECT_LE(b.lower_bound, length * (1.0 + 1e-9) + 1e-5) << name << " on " << s.id;
+      }
     }
   }
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(compared, 80);
 }
 
 // The shortest chain of Dubins paths from the start through one grid configuration on the
@@ -125,6 +136,81 @@ TEST(TourBound, NeverAboveABruteForceGridOptimumOnTinyInstances) {
     const TourBound b = TourLowerBound(s, o, grid);
     EXPECT_LE(b.lower_bound, grid + 1e-9) << k;
     EXPECT_GT(b.lower_bound, 0.5 * grid) << k;  // and not a trivial bound
+  }
+}
+
+TEST(TourBound, NeverAboveTheStraightPathToATargetJustAhead) {
+  // A target 10 units ahead of the front edge of a short, wide footprint is sensed by flying 10
+  // straight, where it enters through the front edge; an entry through the sides (1000 across)
+  // or the rear edge (110 ahead) is farther, so a bound that left out the front edge would pass 10.
+  for (const double heading : {0.0, 2.0}) {
+    Scenario s;
+    s.vehicle.turn_radius = 1700.0;
+    s.sensor = Footprint::Rectangle(100.0, 2000.0);
+    s.start = {30.0, -20.0, heading};
+    s.targets = {s.start.position() + 60.0 * Eigen::Vector2d(std::cos(heading), std::sin(heading))};
+    TourBoundOptions o;
+    o.max_rounds = 200;
+    const TourBound b = TourLowerBound(s, o, 10.0);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    EXPECT_LE(b.lower_bound, 10.0 * (1.0 + 1e-9)) << heading;
+    EXPECT_GT(b.lower_bound, 5.0) << heading;
+  }
+}
+
+// The shortest closed chain of Dubins paths through one grid configuration on the boundary of
+// each disk region, over every order, starting anywhere: a closed tour that senses every
+// target, so no shorter than the optimum of the free-start problem.
+double BruteForceFreeTour(const Scenario& s, int angles, int headings) {
+  const double rho = s.vehicle.turn_radius;
+  std::vector<std::vector<Pose>> grid(s.targets.size());
+  for (size_t i = 0; i < s.targets.size(); ++i)
+    for (int a = 0; a < angles; ++a)
+      for (int h = 0; h < headings; ++h) {
+        const double phi = kTwoPi * a / angles;
+        grid[i].push_back({s.targets[i].x() + s.region(i) * std::cos(phi),
+                           s.targets[i].y() + s.region(i) * std::sin(phi), kTwoPi * h / headings});
+      }
+  std::vector<int> order(s.targets.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  double best = std::numeric_limits<double>::infinity();
+  do {  // order[0] = 0: a cycle may start at any of its sets
+    for (const Pose& first : grid[0]) {
+      std::vector<double> cost = {0.0};
+      std::vector<Pose> at = {first};
+      for (size_t k = 1; k < order.size(); ++k) {
+        std::vector<double> next(grid[order[k]].size(), std::numeric_limits<double>::infinity());
+        for (size_t j = 0; j < next.size(); ++j)
+          for (size_t i = 0; i < cost.size(); ++i)
+            next[j] = std::min(next[j], cost[i] + DubinsShortestLength(at[i], grid[order[k]][j], rho));
+        cost = next;
+        at = grid[order[k]];
+      }
+      for (size_t i = 0; i < cost.size(); ++i)
+        best = std::min(best, cost[i] + DubinsShortestLength(at[i], first, rho));
+    }
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+TEST(TourBound, FreeStartNeverAboveABruteForceGridTour) {
+  for (int k = 0; k < 3; ++k) {
+    Scenario s;
+    s.vehicle.turn_radius = 1.0;
+    s.tour = Tour::kClosed;
+    s.free_start = true;
+    s.targets = {{0.0, 0.0}, {3.0 + 0.5 * k, 0.5 - 0.4 * k}, {1.0 - 0.3 * k, 2.5}};
+    s.regions = {0.4, 0.3 + 0.1 * k, 0.5};
+    const double grid = BruteForceFreeTour(s, 12, 12);
+    TourBoundOptions o;
+    o.max_rounds = 150;
+    for (const double upper : {std::numeric_limits<double>::infinity(), grid}) {
+      const TourBound b = TourLowerBound(s, o, upper);
+      ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+      EXPECT_LE(b.lower_bound, grid + 1e-9) << k;
+      EXPECT_GT(b.lower_bound, 0.5 * grid) << k;
+      std::printf("free start %d: lower %.4f, grid tour %.4f\n", k, b.lower_bound, grid);
+    }
   }
 }
 

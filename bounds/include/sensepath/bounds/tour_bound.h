@@ -9,8 +9,8 @@
 // relaxation). Every other target is first sensed where P enters S_i from outside, on the
 // boundary of S_i: for a footprint, with the target on an edge it can cross inward (in the body
 // frame the target moves at (-1 + u b_y, -u b_x) for turn rate |u| <= 1/rho, so an edge whose
-// outward normal n has n_x > max |n x b| / rho over the edge, the thesis rectangle's rear
-// edge, is never crossed inward); for a disk
+// outward normal n has -n_x >= max |n x b| / rho over the edge, the thesis rectangle's rear
+// edge (n = (-1, 0)), is never crossed inward); for a disk
 // (sensor or region), on its circle with the heading pointing into it or along it (the distance
 // to the centre does not grow there). The entries occur along P in some order, and the piece of
 // P between two consecutive entries is a path between them, so |P| >= the sum of the Dubins
@@ -29,6 +29,21 @@
 // when stopped early) is therefore a lower bound. Refinement splits the cells of the relaxed
 // optimum; a child cell's edges keep at least their parent's bound, so the bound never
 // decreases.
+// For a free start the relaxed tour is solved once per cell f of one set (the tour's first),
+// each run skipping states at g + h >= T, T a margin above the best tour so far (h the
+// admissible completion): every tour from f is then at least min(the best found from f, T at the
+// run's end), since T only falls. That value stays a bound on every tour from f, and from its
+// children, in later rounds (edges only rise, cells only shrink), so a later round skips the
+// cells whose bound is at least its best tour so far: the relaxed optimum is unchanged.
+// With an upper bound U, the length of a path that senses every target, the bound is
+// min(relaxed optimum, U), and with a given start cells are also dropped when every relaxed
+// tour through them is at least U (the dynamic programme's least cost of reaching the cell plus
+// an admissible completion, each unvisited set entered by its least incoming edge). Valid: take an
+// optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
+// most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
+// Either way the bound is at most |P|; it never decreases, since dropping cells only removes
+// tours. (A planner's path senses with the 1e-6 slack of core/sense.h, so with its length as U
+// the bound holds to that slack.)
 
 #include <limits>
 #include <string>
@@ -78,7 +93,9 @@ struct TourBound {
 };
 
 /// Lower bound for `scenario`, refined until the gap to `upper_bound` closes, `time_limit_s`
-/// passes, or a limit of `options` is reached. Never throws.
+/// passes, or a limit of `options` is reached. `upper_bound` must be the length of a path that
+/// senses every target (or infinity): the bound never exceeds it, and cells that cannot hold a
+/// shorter path are dropped (header). Never throws.
 TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options = {},
                          double upper_bound = std::numeric_limits<double>::infinity(),
                          double time_limit_s = std::numeric_limits<double>::infinity());

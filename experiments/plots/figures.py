@@ -417,6 +417,22 @@ def fig4_6(exps):
     return fig, caption
 
 
+def continuum_limit(exps, label):
+    """touring's mean length on the continuum config's scenarios (the limit of the tree as the
+    step goes to zero), the exact tree's at its step, and whether those scenarios are the ones
+    `label` was fitted on in step-size: a dict, or None without touring data."""
+    cont = exps.get("continuum")
+    stats = {s["label"]: s for s in cont.stats()} if cont else {}
+    if "touring" not in stats:
+        return None
+    fitted = {r["scenario_hash"] for r in exps["step-size"].rows(label=label)}
+    ran = {r["scenario_hash"] for r in cont.rows(label="touring", usable=False)}
+    tree = stats.get("optimal")
+    return {"mean": stats["touring"]["mean"], "runs": stats["touring"]["runs"],
+            "not_ok": stats["touring"]["not_ok"], "same": fitted == ran,
+            "common": len(fitted & ran), "tree": tree, "describe": cont.describe()}
+
+
 def fig4_7(exps):
     exp = exps["step-size"]
     label = preferred(exp, ["lrta"])
@@ -432,15 +448,39 @@ def fig4_7(exps):
     ax.plot([r["step"] for r in s], [r["mean"] for r in s], "o", label=f"{label} mean length")
     xs = np.linspace(0, max(r["step"] for r in s), 100)
     ax.plot(xs, f["a"] * xs ** 2 + f["b"], "-", label=f"{f['a']:.3f} x^2 + {f['b']:.3f}")
+    ax.plot([0], [f["b"]], "D", color="C1", label=f"zero-step estimate b = {f['b']:.3f} Rt")
+    limit = continuum_limit(exps, label)
+    if limit:
+        ax.axhline(limit["mean"], color="C2", ls="--", lw=1.2,
+                   label=f"touring (continuum) {limit['mean']:.3f} Rt")
+        if limit["tree"]:
+            t = limit["tree"]
+            ax.plot([t["step"]], [t["mean"]], "s", color="C3",
+                    label=f"exact tree (optimal) at {t['step']:.3f} rad: {t['mean']:.3f} Rt")
     ax.set_xlabel("step dpsi (rad)")
     ax.set_ylabel("mean path length (Rt)")
-    ax.set_title(f"Fig. 4.7: zero-step estimate {f['b']:.3f} Rt, gap {f['gap']:.2f} %")
-    ax.legend(fontsize=8)
+    ax.set_title(f"Fig. 4.7: zero-step estimate {f['b']:.3f} Rt, gap {f['gap']:.2f} %"
+                 + (f"; continuum {limit['mean']:.3f} Rt" if limit else ""), fontsize=10)
+    ax.legend(fontsize=7)
     caption = (f"Thesis Fig. 4.7: least-squares f(x) = a x^2 + b (Ceres) of {label}'s mean length "
                f"over steps 0.177-0.412 rad: a = {f['a']:.4f}, b = {f['b']:.4f} Rt; the mean at "
-               f"{f['min_step']:.3f} rad is {f['gap']:.2f} % above b (thesis: 1.8 % at 0.177 rad)."
-               + missing_note(exp.missing(["lrta"])) + " "
-               + exp.describe(labels=[label], rows=exp.rows(label=label)))
+               f"{f['min_step']:.3f} rad is {f['gap']:.2f} % above b (thesis: 1.8 % at 0.177 rad).")
+    if limit:
+        scen = ("the same scenarios" if limit["same"] else
+                f"scenarios of which {limit['common']} are among those fitted")
+        caption += (f" Dashed: the true limit, touring's mean length in the continuum of sensing "
+                    f"configurations on {scen}, {limit['mean']:.4f} Rt over {limit['runs']} runs "
+                    f"({limit['not_ok']} stopped by a limit), against b = {f['b']:.4f} Rt "
+                    f"(b - touring = {f['b'] - limit['mean']:+.4f} Rt).")
+        if limit["tree"]:
+            t = limit["tree"]
+            caption += (f" Square: the exact tree search (optimal) at {t['step']:.3f} rad, "
+                        f"{t['mean']:.4f} Rt over {t['runs']} runs.")
+        caption += " Continuum: " + limit["describe"]
+    else:
+        caption += " No touring data (config continuum), so the true limit is not drawn."
+    caption += (missing_note(exp.missing(["lrta"])) + " "
+                + exp.describe(labels=[label], rows=exp.rows(label=label)))
     return fig, caption
 
 

@@ -58,10 +58,16 @@ clean:
 # The paper (paper/paper.tex): the figure run, then its inputs (figures, captions, report tables,
 # the thesis-vs-sensepath table) into paper/generated, then latexmk. QUICK=1 uses the reduced
 # configs. TeX Live is installed only here, never for demo or test.
+# DTSPN_DIR: a folder of Behdani and Smith's DTSPN instances with OptimalDTSPN's reference.csv,
+# for the DTSPN table (`sensepath dtspn-bench`, DTSPN_PER_N instances per number of regions;
+# QUICK=1: one each, 10 s per tour); unset, the paper says how to produce the table.
 FIGDIR := $(BUILD)/figures$(if $(QUICK),-quick)
+DTSPN_PER_N ?= $(if $(QUICK),1,3)
+DTSPN_TIME_LIMIT ?= $(if $(QUICK),10,0)
+DTSPN_ARGS := $(if $(DTSPN_DIR),--dtspn $(DTSPN_DIR) --dtspn-per-n $(DTSPN_PER_N) --dtspn-time-limit $(DTSPN_TIME_LIMIT))
 paper: build
 	@scripts/install-deps --paper
 	experiments/plots/make-figures $(if $(QUICK),--quick) --bin $(SENSEPATH) --jobs $(JOBS) --out $(FIGDIR)
-	paper/make-inputs --figures $(FIGDIR) --bin $(SENSEPATH) $(if $(QUICK),--quick)
+	paper/make-inputs --figures $(FIGDIR) --bin $(SENSEPATH) $(if $(QUICK),--quick) $(DTSPN_ARGS)
 	paper/check-inputs --figures $(FIGDIR)
 	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error paper.tex

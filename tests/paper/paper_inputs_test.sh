@@ -26,6 +26,14 @@ grep -q 'spDtspntrue' "$gen/numbers.tex" || fail "no DTSPN table announced with 
 [[ $(grep -cE '^[0-9]+ & ' "$gen/dtspn.tex") == 2 ]] || fail "dtspn.tex: not one row for each of n = 6, 8"
 grep -q 'spDtspnInstances}{2}' "$gen/numbers.tex" || fail "not 2 instances with --dtspn-per-n 1"
 
+# A folder that is not there, or has no reference.csv: one line, exit 2.
+for dir in "$tmp/none" "$tmp/figs"; do
+  status=0
+  "$src/paper/make-inputs" --figures "$tmp/figs" --quick --bin "$bin" --out "$tmp/other" \
+    --dtspn "$dir" 2> "$tmp/err" || status=$?
+  [[ $status == 2 && $(wc -l < "$tmp/err") -le 2 ]] || fail "--dtspn $dir: exit $status, $(cat "$tmp/err")"
+done
+
 # check-inputs refuses: a table row missing, a macro the text uses undefined, a stale dtspn.json.
 bad=$tmp/bad
 refused() { ! "$src/paper/check-inputs" --dir "$bad" > /dev/null 2>&1 || fail "check-inputs accepted $1"; }

@@ -19,7 +19,7 @@ awk '/^```bash$/{on=1; next} /^```$/{on=0} on' "$src/README.md" > readme-sweep.s
 diff readme-sweep.sh "$src/experiments/examples/sweep.sh" \
   || { echo "README's Slurm script differs from experiments/examples/sweep.sh" >&2; exit 1; }
 
-for name in comparison step-size validation-narrow target-count; do
+for name in comparison step-size validation-narrow target-count continuum; do
   build/bin/sensepath experiment "experiments/configs/figures/quick/$name.yaml" --jobs 2 \
     --max-scenarios 1 --time-limit 0.2 --db "build/figures/data/$name.sqlite" 2> /dev/null
 done

@@ -426,9 +426,11 @@ def continuum_limit(exps, label):
     if "touring" not in stats:
         return None
     fitted = {r["scenario_hash"] for r in exps["step-size"].rows(label=label)}
-    ran = {r["scenario_hash"] for r in cont.rows(label="touring", usable=False)}
+    runs = cont.rows(label="touring", usable=False)
+    ran = {r["scenario_hash"] for r in runs}
     tree = stats.get("optimal")
     return {"mean": stats["touring"]["mean"], "runs": stats["touring"]["runs"],
+            "unsensed": sum(1 for r in runs if not r["senses_all"]),
             "not_ok": stats["touring"]["not_ok"], "same": fitted == ran,
             "common": len(fitted & ran), "tree": tree, "describe": cont.describe()}
 
@@ -469,8 +471,10 @@ def fig4_7(exps):
         scen = ("the same scenarios" if limit["same"] else
                 f"scenarios of which {limit['common']} are among those fitted")
         caption += (f" Dashed: the true limit, touring's mean length in the continuum of sensing "
-                    f"configurations on {scen}, {limit['mean']:.4f} Rt over {limit['runs']} runs "
-                    f"({limit['not_ok']} stopped by a limit), against b = {f['b']:.4f} Rt "
+                    f"configurations on {scen}, {limit['mean']:.4f} Rt over "
+                    f"{limit['runs'] - limit['unsensed']} of {limit['runs']} runs ("
+                    f"{limit['unsensed']} not sensing every target, left out; {limit['not_ok']} "
+                    f"stopped by a limit or failed), against b = {f['b']:.4f} Rt "
                     f"(b - touring = {f['b'] - limit['mean']:+.4f} Rt).")
         if limit["tree"]:
             t = limit["tree"]

@@ -152,7 +152,7 @@ def missing_note(missing):
 
 
 # ---------------------------------------------------------------------------------------------
-# Paths: fly the segments of a plan (DESIGN.md: L/R at the turn radius, S straight).
+# Paths: fly the segments of a plan (docs/formats.md: L/R at the turn radius, S straight).
 
 def pose_along(plan, s_query=None, samples_per_rt=40):
     """Points of the path, and the pose at arc length s_query if given."""

@@ -1,5 +1,5 @@
 // `sensepath bound`: a certified lower bound for one scenario beside the best path a planner
-// finds, and the gap between them (DESIGN.md "Bound result").
+// finds, and the gap between them (docs/formats.md, "Bound, schema sensepath.bound/1").
 #include <cmath>
 #include <iomanip>
 #include <iostream>

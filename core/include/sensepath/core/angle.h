@@ -1,5 +1,5 @@
 #pragma once
-// Angle helpers. Headings are radians, counter-clockwise from world +x (DESIGN.md "Frames").
+// Angle helpers. Headings are radians, counter-clockwise from world +x (docs/design.md, "Units and frames").
 
 #include <cmath>
 #include <numbers>

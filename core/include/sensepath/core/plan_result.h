@@ -1,5 +1,5 @@
 #pragma once
-// What every planner returns (DESIGN.md "The Planner interface"), and its JSON form, schema
+// What every planner returns (docs/design.md, "The planner interface"), and its JSON form, schema
 // sensepath.plan/1.
 
 #include <cstdint>
@@ -68,7 +68,7 @@ struct PlanResult {
   bool usable() const { return senses_all && closes && status != PlanStatus::kInvalidInput; }
 };
 
-/// JSON of schema sensepath.plan/1 (DESIGN.md).
+/// JSON of schema sensepath.plan/1 (docs/formats.md).
 nlohmann::json ToJson(const PlanResult& result);
 /// Reads a plan JSON back (for `sensepath verify`); throws InputError naming a bad field.
 PlanResult PlanResultFromJson(const nlohmann::json& j);

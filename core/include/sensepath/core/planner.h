@@ -1,5 +1,5 @@
 #pragma once
-// The Planner interface (DESIGN.md). Plan() is non-virtual: it validates the scenario, starts
+// The Planner interface (docs/design.md). Plan() is non-virtual: it validates the scenario, starts
 // the clock, calls the private DoPlan(), then re-flies the returned path along its whole length
 // to fill the sensing order and visits and to check the planner's own claim (as Drake's
 // SolverBase::Solve wraps DoSolve). Planners never throw for bad input or options: the result

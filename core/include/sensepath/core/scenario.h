@@ -53,7 +53,7 @@ struct Scenario {
 /// the start's and the targets' coordinates.
 double LengthScale(const Scenario& s);
 
-/// One scenario from a JSON object (DESIGN.md "Files and formats").
+/// One scenario from a JSON object (docs/formats.md, "Scenario, JSON").
 Scenario ScenarioFromJson(const nlohmann::json& j);
 nlohmann::json ScenarioToJson(const Scenario& s);
 

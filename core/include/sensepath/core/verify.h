@@ -1,6 +1,6 @@
 #pragma once
 // The check behind `sensepath verify`: a plan is re-flown on its scenario, and every claim it
-// makes must hold for the continuous path (DESIGN.md "Files and formats").
+// makes must hold for the continuous path (docs/formats.md, "verify").
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>

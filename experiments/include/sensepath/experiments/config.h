@@ -18,7 +18,7 @@
 namespace sensepath::experiments {
 
 struct PlannerSpec {
-  std::string name;     ///< registry name (DESIGN.md planner names)
+  std::string name;     ///< registry name (`sensepath planners`)
   std::string label;    ///< how reports and plots name it; defaults to `name`
   KeyValues options;    ///< key=value options, as `sensepath plan --opt`
   /// Every option of the planner: its defaults overridden by `options`. The run key is built

@@ -147,6 +147,18 @@ void ParseShard(const std::string& text, int* k, int* n) {
 
 namespace {
 
+// The specs (runs or bounds) whose key is not stored yet; the others are counted as skipped.
+template <class Spec>
+std::vector<const Spec*> NotStored(const std::vector<Spec>& listed, const std::set<std::string>& stored,
+                                   int64_t* skipped) {
+  std::vector<const Spec*> todo;
+  for (const Spec& spec : listed) {
+    if (stored.count(spec.key)) ++*skipped;
+    else todo.push_back(&spec);
+  }
+  return todo;
+}
+
 // The bounds of this shard's scenarios not stored yet, each against the shortest stored run on
 // its scenario (so it can stop once the gap closes), each committed with its progress.
 void RunBounds(const ExperimentConfig& c, ResultsDb& db, const RunnerOptions& o,
@@ -154,12 +166,7 @@ void RunBounds(const ExperimentConfig& c, ResultsDb& db, const RunnerOptions& o,
                const std::string& cpu, std::ostream& log, std::string* error) {
   const std::vector<BoundSpecRun> listed = ExpandBounds(c, o.shard_k, o.shard_n);
   summary.bounds_listed = static_cast<int64_t>(listed.size());
-  const std::set<std::string> done = db.BoundKeys();
-  std::vector<const BoundSpecRun*> todo;
-  for (const BoundSpecRun& b : listed) {
-    if (done.count(b.key)) ++summary.bounds_skipped;
-    else todo.push_back(&b);
-  }
+  const std::vector<const BoundSpecRun*> todo = NotStored(listed, db.BoundKeys(), &summary.bounds_skipped);
   if (todo.empty()) return;
   log << "sensepath: experiment: lower bounds of " << todo.size() << " scenarios\n";
   const double limit =
@@ -224,12 +231,7 @@ RunnerSummary RunExperiment(const ExperimentConfig& c, const PlannerRegistry& re
   RunnerSummary summary;
   const std::vector<RunSpec> listed = Shard(ExpandRuns(c, o.jobs), o.shard_k, o.shard_n);
   summary.listed = static_cast<int64_t>(listed.size());
-  const std::set<std::string> done = db.Keys();
-  std::vector<const RunSpec*> todo;
-  for (const RunSpec& r : listed) {
-    if (done.count(r.key)) ++summary.skipped;
-    else todo.push_back(&r);
-  }
+  const std::vector<const RunSpec*> todo = NotStored(listed, db.Keys(), &summary.skipped);
 
   const std::string version = CodeVersion(), host = HostName(), cpu = CpuModel();
   std::vector<std::string> options, all_options;

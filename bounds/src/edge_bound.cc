@@ -170,13 +170,48 @@ double ThreeTurns(const Polar& w, const Box& box, double rho, bool right_outer) 
   return rho * (middle + ends);
 }
 
-double BoxBound(const Box& box, double rho) {
+// Where w lies by the cells' own circle disks (header, 6), for the four pairs of sides.
+struct CircleVectors {
+  Disk lsl, rsr, lsr, rsl;
+};
+
+// w known to lie in both `x` and `y`: the tighter norm limits and the intersection of the
+// direction intervals. Each interval is shorter than pi (a disk that misses the origin is seen
+// within asin(r / n) < pi / 2 of its direction), so with y's moved by a multiple of 2 pi to
+// within pi of x's, angle(w)'s value in x's interval is in y's too (any other representative
+// would be 2 pi or more away, farther than pi / 2 + pi + pi / 2). Both being supersets, the
+// intersection is never empty but for rounding, when x alone is kept.
+Polar Meet(const Polar& x, const Polar& y) {
+  if (y.full) return x;
+  Polar p = x;
+  p.norm_lo = std::max(x.norm_lo, y.norm_lo);
+  p.norm_hi = std::min(x.norm_hi, y.norm_hi);
+  if (p.norm_lo > p.norm_hi) return x;
+  if (x.full) {
+    p.full = false;
+    p.angle = y.angle;
+    return p;
+  }
+  const double shift =
+      kTwoPi * std::round((0.5 * (x.angle.lo + x.angle.hi) - 0.5 * (y.angle.lo + y.angle.hi)) / kTwoPi);
+  p.angle = {std::max(x.angle.lo, y.angle.lo + shift), std::min(x.angle.hi, y.angle.hi + shift)};
+  if (p.angle.lo > p.angle.hi) return x;
+  return p;
+}
+
+double BoxBound(const Box& box, double rho, const CircleVectors* circles) {
   const Disk n0 = NormalDisk(box.a.lo, box.a.hi - box.a.lo);
   const Disk n1 = NormalDisk(box.b.lo, box.b.hi - box.b.lo);
-  const Polar lsl = ToPolar(CentreVector(box, rho, -1.0, 1.0, n0, n1), rho);
-  const Polar rsr = ToPolar(CentreVector(box, rho, 1.0, -1.0, n0, n1), rho);
-  const Polar lsr = ToPolar(CentreVector(box, rho, -1.0, -1.0, n0, n1), rho);
-  const Polar rsl = ToPolar(CentreVector(box, rho, 1.0, 1.0, n0, n1), rho);
+  Polar lsl = ToPolar(CentreVector(box, rho, -1.0, 1.0, n0, n1), rho);
+  Polar rsr = ToPolar(CentreVector(box, rho, 1.0, -1.0, n0, n1), rho);
+  Polar lsr = ToPolar(CentreVector(box, rho, -1.0, -1.0, n0, n1), rho);
+  Polar rsl = ToPolar(CentreVector(box, rho, 1.0, 1.0, n0, n1), rho);
+  if (circles) {
+    lsl = Meet(lsl, ToPolar(circles->lsl, rho));
+    rsr = Meet(rsr, ToPolar(circles->rsr, rho));
+    lsr = Meet(lsr, ToPolar(circles->lsr, rho));
+    rsl = Meet(rsl, ToPolar(circles->rsl, rho));
+  }
   double words = SameSide(lsl, box, rho, true);
   words = std::min(words, SameSide(rsr, box, rho, false));
   words = std::min(words, Mixed(lsr, box, rho, true));
@@ -185,6 +220,25 @@ double BoxBound(const Box& box, double rho) {
   words = std::min(words, ThreeTurns(lsl, box, rho, false));  // LRL: left circles as LSL
   const double euclid = std::max(0.0, box.d.c.norm() - box.d.r);
   return std::max(0.0, std::max(euclid, words) * (1.0 - 1e-12));
+}
+
+// The disks of a cell's left and right circle centres: its own (header, 6) when given for
+// this turn radius, else those of its position disk and heading interval.
+std::pair<Disk, Disk> CircleDisks(const Cell& cell, double rho) {
+  if (cell.circles_rho == rho && cell.circles_rho > 0.0)
+    return {{cell.left_center, cell.left_radius}, {cell.right_center, cell.right_radius}};
+  const Disk n = NormalDisk(cell.heading_lo, std::min(cell.heading_width, kTwoPi));
+  return {{cell.center + rho * n.c, cell.radius + rho * n.r},
+          {cell.center - rho * n.c, cell.radius + rho * n.r}};
+}
+
+// w = (to's circle centre) - (from's): LSL left-left, RSR right-right, LSR from's left to
+// to's right, RSL from's right to to's left (the signs of CentreVector).
+CircleVectors CircleVectorsOf(const Cell& from, const Cell& to, double rho) {
+  const auto [l0, r0] = CircleDisks(from, rho);
+  const auto [l1, r1] = CircleDisks(to, rho);
+  const auto diff = [](const Disk& x, const Disk& y) { return Disk{y.c - x.c, x.r + y.r}; };
+  return {diff(l0, l1), diff(r0, r1), diff(l0, r1), diff(r0, l1)};
 }
 
 Box WholeBox(const Cell& from, const Cell& to) {
@@ -205,14 +259,44 @@ double CentreLength(const Box& box, const Disk& whole, double rho) {
 
 }  // namespace
 
+Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
+                   const Eigen::Vector2d& b1, double heading_lo, double heading_width,
+                   double rho) {
+  Cell c;
+  c.heading_lo = heading_lo;
+  c.heading_width = std::min(heading_width, kTwoPi);
+  const Eigen::Vector2d bm = 0.5 * (b0 + b1);
+  const double half = 0.5 * (b1 - b0).norm();
+  const double turn = 2.0 * std::sin(std::min(0.25 * c.heading_width, 0.5 * kPi));
+  const double psi = heading_lo + 0.5 * c.heading_width;
+  const double cs = std::cos(psi), sn = std::sin(psi);
+  // t - R(psi_m) b for a body point b.
+  const auto at = [&](const Eigen::Vector2d& b) {
+    return Eigen::Vector2d(target.x() - (cs * b.x() - sn * b.y()),
+                           target.y() - (sn * b.x() + cs * b.y()));
+  };
+  const double widen = 1.0 + 1e-12;
+  const Eigen::Vector2d side(0.0, rho);
+  c.center = at(bm);
+  c.radius = (half + turn * bm.norm()) * widen;
+  c.circles_rho = rho;
+  c.left_center = at(bm - side);
+  c.left_radius = (half + turn * (bm - side).norm()) * widen;
+  c.right_center = at(bm + side);
+  c.right_radius = (half + turn * (bm + side).norm()) * widen;
+  return c;
+}
+
 double IntervalLowerBound(const Cell& from, const Cell& to, double rho) {
-  return BoxBound(WholeBox(from, to), rho);
+  const CircleVectors circles = CircleVectorsOf(from, to, rho);
+  return BoxBound(WholeBox(from, to), rho, &circles);
 }
 
 double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
                       const EdgeBoundOptions& options) {
   Box root = WholeBox(from, to);
-  root.lb = BoxBound(root, rho);
+  const CircleVectors circles = CircleVectorsOf(from, to, rho);
+  root.lb = BoxBound(root, rho, &circles);
   if (options.max_splits <= 0) return root.lb;
   const Disk whole = root.d;
   double upper = CentreLength(root, whole, rho);
@@ -256,7 +340,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
     for (Box& child : children) {
       // A child disk that misses the displacement disk holds no configuration pair.
       if ((child.d.c - whole.c).norm() - child.d.r > whole.r) continue;
-      child.lb = std::max(box.lb, BoxBound(child, rho));  // a subset's least length is no lower
+      child.lb = std::max(box.lb, BoxBound(child, rho, &circles));  // a subset's least length is no lower
       upper = std::min(upper, CentreLength(child, whole, rho));
       if (child.lb < upper) open.push(child);
     }

@@ -149,7 +149,17 @@ class Relaxation {
     if (live_cells() + 1 > options_.max_cells) return false;
     const Piece parent = pieces_[index];
     const SensingSet& set = sets_[parent.set];
-    const double heading_len = rho_ * (parent.h1 - parent.h0);
+    // Split the parameter that widens the cell more: a heading interval w moves a disk cell's
+    // circle centres by up to rho w / 2 and a footprint cell's by up to |b -+ rho e_y| w / 2
+    // (CellGeometry), a boundary piece by half its length.
+    double heading_len = rho_ * (parent.h1 - parent.h0);
+    if (set.disk_radius == 0.0) {
+      const auto& v = scenario_.sensor.vertices();
+      const Eigen::Vector2d a = v[parent.edge], b = v[(parent.edge + 1) % v.size()];
+      const Eigen::Vector2d bm = a + 0.5 * (parent.u0 + parent.u1) * (b - a);
+      const Eigen::Vector2d side(0.0, rho_);
+      heading_len = (parent.h1 - parent.h0) * std::max((bm - side).norm(), (bm + side).norm());
+    }
     double boundary_len;
     if (set.disk_radius > 0.0) {
       boundary_len = set.disk_radius * (parent.u1 - parent.u0);
@@ -313,9 +323,7 @@ class Relaxation {
   // The disk of positions and the heading interval of a piece.
   //  * Disk of radius r about t, arc of half-angle h <= pi/2 about angle m: inside the disk of
   //    centre t + r cos(h) u(m) and radius r sin(h) (the chord's disk), else the whole disk.
-  //  * Footprint: the target at body point b on edge piece [b0, b1] and heading psi in
-  //    [psi_m - w/2, psi_m + w/2] puts the vehicle at p = t - R(psi) b, and
-  //    |R(psi) b - R(psi_m) b_m| <= |b - b_m| + 2 sin(w/4) |b_m|.
+  //  * Footprint: FootprintCell (edge_bound.h).
   Cell CellGeometry(const Piece& p) const {
     const SensingSet& set = sets_[p.set];
     Cell c;
@@ -333,12 +341,8 @@ class Relaxation {
     } else {
       const auto& v = scenario_.sensor.vertices();
       const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
-      const double um = 0.5 * (p.u0 + p.u1);
-      const Eigen::Vector2d bm = a + um * (b - a);
-      const double w = p.h1 - p.h0, psi = 0.5 * (p.h0 + p.h1);
-      const Pose at{0.0, 0.0, psi};
-      c.center = set.t - at.ToWorld(bm);
-      c.radius = 0.5 * (p.u1 - p.u0) * (b - a).norm() + 2.0 * std::sin(std::min(0.25 * w, 0.5 * kPi)) * bm.norm();
+      return FootprintCell(set.t, a + p.u0 * (b - a), a + p.u1 * (b - a), p.h0,
+                           c.heading_width, rho_);
     }
     c.radius *= 1.0 + 1e-12;
     return c;
@@ -495,21 +499,23 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
   }
   const bool closed = scenario_.closed();
   std::vector<std::vector<int>> members(m);
-  for (int i = 0; i < total_pieces(); ++i)
-    if (pieces_[i].alive && pieces_[i].set >= 0) members[pieces_[i].set].push_back(i);
+  std::vector<int> live;
+  for (int i = 0; i < total_pieces(); ++i) {
+    if (!pieces_[i].alive) continue;
+    live.push_back(i);
+    if (pieces_[i].set >= 0) members[pieces_[i].set].push_back(i);
+  }
   // Least edge into each set, and into the start.
   std::vector<double> in_min(m, kInf);
   double in_start = kInf;
-  for (int i = 0; i < total_pieces(); ++i) {
-    if (!pieces_[i].alive) continue;
-    for (int j = 0; j < total_pieces(); ++j) {
-      if (!pieces_[j].alive) continue;
-      const double w = weights_[i][j];
-      if (pieces_[j].set >= 0)
-        in_min[pieces_[j].set] = std::min(in_min[pieces_[j].set], w);
-      else
-        in_start = std::min(in_start, w);
+  for (const int i : live) {
+    const double* row = weights_[i].data();
+    for (int k = 0; k < m; ++k) {
+      double least = in_min[k];
+      for (const int j : members[k]) least = std::min(least, row[j]);
+      in_min[k] = least;
     }
+    if (start_ >= 0) in_start = std::min(in_start, row[start_]);
   }
   int first_set = -1;  // free start: the tour is taken to begin at this set's entry
   if (scenario_.free_start) {

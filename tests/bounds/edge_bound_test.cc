@@ -219,6 +219,99 @@ TEST(EdgeBound, ShrinkingACellDoesNotLowerTheBound) {
   }
 }
 
+// A random footprint cell: a target within 3 turn radii, a body segment within 1.2 turn radii of
+// the vehicle (a thesis footprint's half-width is 0.6), a heading interval up to `max_width`.
+struct FootprintPiece {
+  Eigen::Vector2d target, b0, b1;
+  double heading_lo, heading_width;
+  Cell Geometry(double rho) const {
+    return FootprintCell(target, b0, b1, heading_lo, heading_width, rho);
+  }
+  // Configurations on a grid of the segment and the heading interval, both ends included.
+  std::vector<Pose> Samples(int along, int headings) const {
+    std::vector<Pose> out;
+    for (int i = 0; i < along; ++i)
+      for (int h = 0; h < headings; ++h) {
+        const Eigen::Vector2d b = b0 + (b1 - b0) * (along == 1 ? 0.5 : double(i) / (along - 1));
+        const double psi = heading_lo + heading_width * (headings == 1 ? 0.5 : double(h) / (headings - 1));
+        const Eigen::Vector2d p = target - Eigen::Rotation2Dd(psi).toRotationMatrix() * b;
+        out.push_back({p.x(), p.y(), psi});
+      }
+    return out;
+  }
+};
+
+FootprintPiece RandomFootprintPiece(std::mt19937_64& rng, double rho, double max_width) {
+  std::uniform_real_distribution<double> pos(-3.0 * rho, 3.0 * rho), body(-1.2 * rho, 1.2 * rho),
+      unit(0.0, 1.0), ang(-kPi, kPi);
+  FootprintPiece f;
+  f.target = {pos(rng), pos(rng)};
+  f.b0 = {body(rng), body(rng)};
+  f.b1 = f.b0 + 0.6 * rho * unit(rng) * Eigen::Vector2d(std::cos(ang(rng)), std::sin(ang(rng)));
+  f.heading_lo = ang(rng);
+  f.heading_width = max_width * unit(rng);
+  return f;
+}
+
+TEST(EdgeBound, FootprintCellHoldsItsPositionsAndTurningCircleCentres) {
+  // Oracle: the configurations themselves, against the disks FootprintCell claims hold them.
+  std::mt19937_64 rng(21);
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 500; ++i) {
+      const FootprintPiece f = RandomFootprintPiece(rng, rho, i % 5 == 0 ? 8.0 : 1.5);
+      const Cell c = f.Geometry(rho);
+      ASSERT_EQ(c.circles_rho, rho);
+      for (const Pose& q : f.Samples(9, 17)) {
+        const Eigen::Vector2d n(-std::sin(q.heading), std::cos(q.heading));
+        const double slack = 1e-9 * rho;
+        ASSERT_LE((q.position() - c.center).norm(), c.radius + slack) << i;
+        ASSERT_LE((q.position() + rho * n - c.left_center).norm(), c.left_radius + slack) << i;
+        ASSERT_LE((q.position() - rho * n - c.right_center).norm(), c.right_radius + slack) << i;
+      }
+    }
+  }
+}
+
+TEST(EdgeBound, FootprintCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
+  // Oracle: the least exact Dubins length over a grid of the two cells' own configurations (the
+  // circle disks are tighter than the position disk and heading interval, so the bound must be
+  // checked against configurations that really belong to the cells). Cells start from a point,
+  // another footprint cell of the same target (both sensings close by), or of another target.
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int raised = 0;
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 250; ++i) {
+      const double max_width = i % 3 == 0 ? 0.2 : (i % 3 == 1 ? 0.8 : 3.0);
+      const FootprintPiece fb = RandomFootprintPiece(rng, rho, max_width);
+      FootprintPiece fa = RandomFootprintPiece(rng, rho, max_width);
+      if (i % 4 == 1) fa.target = fb.target + 0.3 * rho * Eigen::Vector2d(unit(rng), unit(rng));
+      std::vector<Pose> from = fa.Samples(7, 9);
+      Cell a = fa.Geometry(rho);
+      if (i % 4 == 0) {  // a point start
+        from = {from[unit(rng) < 0.5 ? 0 : from.size() / 2]};
+        a = Cell{from[0].position(), 0.0, from[0].heading, 0.0};
+      }
+      const Cell b = fb.Geometry(rho);
+      double sampled = std::numeric_limits<double>::infinity();
+      for (const Pose& p : from)
+        for (const Pose& q : fb.Samples(7, 9))
+          sampled = std::min(sampled, DubinsShortestLength(p, q, rho));
+      const double interval = IntervalLowerBound(a, b, rho);
+      const double lb = EdgeLowerBound(a, b, rho);
+      ASSERT_LE(interval, sampled + 1e-9 * rho) << i << " rho " << rho;
+      ASSERT_LE(lb, sampled + 1e-9 * rho) << i << " rho " << rho;
+      // The circle disks only add knowledge: never below the bound of the same cells without.
+      Cell plain_a = a, plain_b = b;
+      plain_a.circles_rho = plain_b.circles_rho = 0.0;
+      const double plain = IntervalLowerBound(plain_a, plain_b, rho);
+      ASSERT_GE(interval, plain - 1e-12 * rho) << i;
+      if (interval > plain + 1e-3 * rho) ++raised;
+    }
+  }
+  EXPECT_GT(raised, 50);  // and they do raise it, often
+}
+
 TEST(EdgeBound, InvariantUnderScaleTranslationAndRotation) {
   std::mt19937_64 rng(17);
   for (int i = 0; i < 200; ++i) {

@@ -40,6 +40,16 @@
 //  5. Branch and bound splits the box (a heading interval in halves, the displacement disk into
 //     seven disks of half its radius, which cover it) and returns the least bound over the
 //     boxes left, never more than the best exact length found at a box's centre.
+//  6. A cell may also give disks holding its left and right turning circles' centres,
+//     p + rho n(theta) and p - rho n(theta), over its configurations. Step 3's w is the
+//     difference of one circle centre of each end, so it lies in the difference of those disks
+//     (centre difference, radius sum) as well as in step 3's disk: its |w| is at least the
+//     larger of the two lower limits and at most the smaller upper one, and its direction lies
+//     in either direction interval (the narrower is taken). Every box of step 5 is a subset of
+//     the cell pair, so the same disks hold for it. Where position and heading are coupled
+//     (a footprint's cell: p = t - R(theta) b, so p +- rho n(theta) = t - R(theta) (b -+ rho e_y),
+//     bounded like p itself with the body point moved sideways by rho; tour_bound.h) these
+//     disks are much smaller than step 3's, which treats p and theta as independent.
 // As boxes shrink the interval bounds converge to the exact lengths: a cell of zero radius and
 // zero heading widths gives the point-to-point Dubins length (dubins::DubinsShortestLength) up
 // to the 1e-9 widening.
@@ -56,7 +66,28 @@ struct Cell {
   double radius = 0.0;         ///< >= 0, scenario length unit
   double heading_lo = 0.0;     ///< radians, any value
   double heading_width = 0.0;  ///< radians in [0, 2 pi]; 2 pi = any heading
+  /// Optional (header, 6): for turn radius `circles_rho` > 0, disks holding the centres
+  /// p + rho n(theta) (left) and p - rho n(theta) (right) of every configuration (p, theta) of
+  /// the cell. Used only by edge bounds with that turn radius.
+  double circles_rho = 0.0;
+  Eigen::Vector2d left_center = Eigen::Vector2d::Zero();
+  double left_radius = 0.0;
+  Eigen::Vector2d right_center = Eigen::Vector2d::Zero();
+  double right_radius = 0.0;
 };
+
+/// The configurations that put `target` at a body point of the segment [b0, b1] (body frame:
+/// x forward, y to the left) with a heading in [heading_lo, heading_lo + heading_width]: a
+/// footprint's cell. The vehicle is then at p = t - R(psi) b, and for the segment's midpoint
+/// b_m, the middle heading psi_m and w = heading_width,
+///   |R(psi) b - R(psi_m) b_m| <= |R(psi) (b - b_m)| + |(R(psi) - R(psi_m)) b_m|
+///                             <= |b1 - b0| / 2 + 2 sin(min(w / 4, pi / 2)) |b_m|,
+/// the position disk. Its turning circles' centres p +- rho n(psi) = t - R(psi) (b -+ rho e_y)
+/// (n(psi) = R(psi) e_y) obey the same bound with every body point moved by -+ rho e_y: the
+/// circle disks (header, 6) for turn radius `rho`. Radii are widened by 1e-12 relative.
+Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
+                   const Eigen::Vector2d& b1, double heading_lo, double heading_width,
+                   double rho);
 
 struct EdgeBoundOptions {
   /// Branch and bound stops once the bound is within this of the best path found, in turning

@@ -62,12 +62,12 @@ struct Interval {
   double lo, hi;
 };
 
-// A box of the search: displacement disk and the two heading intervals.
+// What the interval bound knows of a cell pair: the displacement disk and the two heading
+// intervals.
 struct Box {
   Disk d;
   Interval a;  // start heading
   Interval b;  // end heading
-  double lb = 0.0;
 };
 
 // |w| and angle(w) over w in `disk`; `full` when the direction is unconstrained.
@@ -249,14 +249,6 @@ Box WholeBox(const Cell& from, const Cell& to) {
           {to.heading_lo, to.heading_lo + bw}};
 }
 
-// The exact length at the box's centre, when that centre is a configuration of the cell pair.
-double CentreLength(const Box& box, const Disk& whole, double rho) {
-  if ((box.d.c - whole.c).norm() > whole.r * (1.0 + 1e-12)) return kInf;
-  const Pose from{0.0, 0.0, 0.5 * (box.a.lo + box.a.hi)};
-  const Pose to{box.d.c.x(), box.d.c.y(), 0.5 * (box.b.lo + box.b.hi)};
-  return dubins::DubinsShortestLength(from, to, rho);
-}
-
 }  // namespace
 
 Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
@@ -284,6 +276,10 @@ Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
   c.left_radius = (half + turn * (bm - side).norm()) * widen;
   c.right_center = at(bm + side);
   c.right_radius = (half + turn * (bm + side).norm()) * widen;
+  c.footprint = true;
+  c.target = target;
+  c.b0 = b0;
+  c.b1 = b1;
   return c;
 }
 
@@ -292,56 +288,125 @@ double IntervalLowerBound(const Cell& from, const Cell& to, double rho) {
   return BoxBound(WholeBox(from, to), rho, &circles);
 }
 
+namespace {
+
+// A box of the branch and bound: one sub-cell of each end.
+struct CellPair {
+  Cell from, to;
+  double lb = 0.0;
+};
+
+// How far splitting a cell's headings (`heading`) or its positions moves its configurations:
+// a heading interval w moves a footprint cell's circle centres by up to |b_m -+ rho e_y| w / 2,
+// a plain cell's by rho w / 2; a footprint segment moves them by half its length, a disk by its
+// radius.
+struct Extent {
+  double heading, position;
+};
+
+Extent ExtentOf(const Cell& c, double rho) {
+  if (c.footprint) {
+    const Eigen::Vector2d bm = 0.5 * (c.b0 + c.b1), side(0.0, rho);
+    return {0.5 * c.heading_width * std::max((bm - side).norm(), (bm + side).norm()),
+            0.5 * (c.b1 - c.b0).norm()};
+  }
+  return {0.5 * rho * c.heading_width, c.radius};
+}
+
+// The two halves of a cell's headings, or cells covering its positions (a footprint's segment
+// halves; for a disk, seven disks of half its radius, one at its centre and six at sqrt(3)/2 of
+// the radius, 60 degrees apart from direction `base`: the box's own displacement, which turns
+// with the problem).
+std::vector<Cell> SplitCell(const Cell& c, bool heading, double base, double rho) {
+  if (heading) {
+    const double half = 0.5 * c.heading_width;
+    if (c.footprint)
+      return {FootprintCell(c.target, c.b0, c.b1, c.heading_lo, half, rho),
+              FootprintCell(c.target, c.b0, c.b1, c.heading_lo + half, half, rho)};
+    std::vector<Cell> out(2, c);
+    out[0].heading_width = out[1].heading_width = half;
+    out[1].heading_lo += half;
+    return out;
+  }
+  if (c.footprint) {
+    const Eigen::Vector2d bm = 0.5 * (c.b0 + c.b1);
+    return {FootprintCell(c.target, c.b0, bm, c.heading_lo, c.heading_width, rho),
+            FootprintCell(c.target, bm, c.b1, c.heading_lo, c.heading_width, rho)};
+  }
+  // A plain cell's circle disks (if given) still hold every sub-cell's circle centres.
+  std::vector<Cell> out(7, c);
+  const double r = 0.5 * c.radius * (1.0 + 1e-9);
+  out[0].radius = r;
+  for (int k = 0; k < 6; ++k) {
+    const double ang = base + k * kPi / 3.0;
+    out[1 + k].center = c.center + 0.5 * std::sqrt(3.0) * c.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+    out[1 + k].radius = r;
+  }
+  return out;
+}
+
+// A configuration of the cell: its centre and middle heading (for a footprint cell, the one at
+// the segment's midpoint and the middle heading), or none when a covering disk's centre lies
+// outside the cell it was cut from.
+bool CentreConfiguration(const Cell& c, const Cell& root, Pose* pose) {
+  if (!c.footprint && (c.center - root.center).norm() > root.radius * (1.0 + 1e-12)) return false;
+  *pose = {c.center.x(), c.center.y(), c.heading_lo + 0.5 * c.heading_width};
+  return true;
+}
+
+}  // namespace
+
 double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
                       const EdgeBoundOptions& options) {
-  Box root = WholeBox(from, to);
-  const CircleVectors circles = CircleVectorsOf(from, to, rho);
-  root.lb = BoxBound(root, rho, &circles);
+  // Lengths are invariant under translation: the search runs with `from`'s centre at the
+  // origin, so that a translated problem is searched the same way.
+  const auto moved = [origin = from.center](Cell c) {
+    for (Eigen::Vector2d* p : {&c.center, &c.left_center, &c.right_center, &c.target}) *p -= origin;
+    return c;
+  };
+  CellPair root{moved(from), moved(to)};
+  root.lb = IntervalLowerBound(root.from, root.to, rho);
   if (options.max_splits <= 0) return root.lb;
-  const Disk whole = root.d;
-  double upper = CentreLength(root, whole, rho);
+  // Plain cells: only the displacement matters (header, 1), so all position freedom goes to
+  // one end, a disk of radius r0 + r1, and the search splits that one disk.
+  const auto plain = [rho](const Cell& c) { return !c.footprint && c.circles_rho != rho; };
+  if (plain(from) && plain(to)) {
+    root.to.radius += root.from.radius;
+    root.from.radius = 0.0;
+  }
+  const Cell& from_root = root.from;
+  const Cell& to_root = root.to;
+  const auto centre_length = [&](const CellPair& box) {
+    Pose p, q;
+    if (!CentreConfiguration(box.from, from_root, &p) || !CentreConfiguration(box.to, to_root, &q))
+      return kInf;
+    return dubins::DubinsShortestLength(p, q, rho);
+  };
+  double upper = centre_length(root);
   const double tol = options.tolerance_rt * rho;
-  auto worse = [](const Box& x, const Box& y) { return x.lb > y.lb; };
-  std::priority_queue<Box, std::vector<Box>, decltype(worse)> open(worse);
+  auto worse = [](const CellPair& x, const CellPair& y) { return x.lb > y.lb; };
+  std::priority_queue<CellPair, std::vector<CellPair>, decltype(worse)> open(worse);
   open.push(root);
   for (int split = 0; split < options.max_splits && !open.empty(); ++split) {
     if (open.top().lb >= upper - tol) break;
-    const Box box = open.top();
+    const CellPair box = open.top();
     open.pop();
-    // Split the widest dimension, measured as a length: heading widths in rho, the disk's
-    // diameter.
-    const double aw = rho * (box.a.hi - box.a.lo), bw = rho * (box.b.hi - box.b.lo);
-    const double dw = 2.0 * box.d.r;
-    std::vector<Box> children;
-    if (aw >= bw && aw >= dw) {
-      const double mid = 0.5 * (box.a.lo + box.a.hi);
-      children = {box, box};
-      children[0].a.hi = mid;
-      children[1].a.lo = mid;
-    } else if (bw >= dw) {
-      const double mid = 0.5 * (box.b.lo + box.b.hi);
-      children = {box, box};
-      children[0].b.hi = mid;
-      children[1].b.lo = mid;
-    } else {
-      // Seven disks of half the radius cover a disk: one at its centre, six at sqrt(3)/2 of the
-      // radius, 60 degrees apart (from the disk's own direction, so that a rotated problem is
-      // split the same way).
-      const double r = 0.5 * box.d.r * (1.0 + 1e-9);
-      const double base = std::atan2(box.d.c.y(), box.d.c.x());
-      children.assign(7, box);
-      children[0].d = {box.d.c, r};
-      for (int k = 0; k < 6; ++k) {
-        const double ang = base + k * kPi / 3.0;
-        const Eigen::Vector2d offset(std::cos(ang), std::sin(ang));
-        children[1 + k].d = {box.d.c + 0.5 * std::sqrt(3.0) * box.d.r * offset, r};
-      }
-    }
-    for (Box& child : children) {
-      // A child disk that misses the displacement disk holds no configuration pair.
-      if ((child.d.c - whole.c).norm() - child.d.r > whole.r) continue;
-      child.lb = std::max(box.lb, BoxBound(child, rho, &circles));  // a subset's least length is no lower
-      upper = std::min(upper, CentreLength(child, whole, rho));
+    // Split the widest of the four parameters.
+    const Extent ea = ExtentOf(box.from, rho), eb = ExtentOf(box.to, rho);
+    const double widest = std::max({ea.heading, ea.position, eb.heading, eb.position});
+    const bool at_from = ea.heading == widest || ea.position == widest;
+    const bool heading = at_from ? ea.heading == widest : eb.heading == widest;
+    const Cell& cut = at_from ? box.from : box.to;
+    const Cell& cut_root = at_from ? from_root : to_root;
+    const Eigen::Vector2d d = box.to.center - box.from.center;
+    for (const Cell& part : SplitCell(cut, heading, std::atan2(d.y(), d.x()), rho)) {
+      // A covering disk that misses the cell holds no configuration of it.
+      if (!part.footprint && (part.center - cut_root.center).norm() - part.radius > cut_root.radius) continue;
+      CellPair child = box;
+      (at_from ? child.from : child.to) = part;
+      // A subset's least length is no lower.
+      child.lb = std::max(box.lb, IntervalLowerBound(child.from, child.to, rho));
+      upper = std::min(upper, centre_length(child));
       if (child.lb < upper) open.push(child);
     }
   }

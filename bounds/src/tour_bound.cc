@@ -145,7 +145,9 @@ class Relaxation {
 
   // Splits a piece in two along its widest parameter (heading width in rho or the boundary
   // piece's length); returns false when the cap on cells is reached.
-  bool Split(int index) {
+  // Splits a piece in two along its widest parameter, appending the children to `children`;
+  // returns false when the cap on cells is reached.
+  bool Split(int index, std::vector<int>* children) {
     if (live_cells() + 1 > options_.max_cells) return false;
     const Piece parent = pieces_[index];
     const SensingSet& set = sets_[parent.set];
@@ -182,22 +184,27 @@ class Relaxation {
         c->h1 = std::min(c->h1, c->u1 + 1.5 * kPi);
         if (c->h0 > c->h1) continue;  // no entry configuration
       }
-      AddPiece(*c);
+      children->push_back(AddPiece(*c));
     }
     return true;
   }
 
   // Edges are first bounded by the interval bound alone; those on a relaxed optimum are then
-  // tightened by branch and bound, which only raises them. Returns whether any was loose.
-  bool TightenAlong(const std::vector<int>& tour) {
-    if (tour.empty()) return false;
+  // tightened by branch and bound, which only raises them: every edge between consecutive
+  // stages of a tour (a stage: the cells that may stand at one place of it), from the start and
+  // back to it (or to the first stage) when the tour closes. Returns whether any was loose.
+  bool TightenAlong(const std::vector<std::vector<int>>& stages) {
+    if (stages.empty()) return false;
     bool changed = false;
-    if (start_ >= 0) changed = Tighten(start_, tour.front()) || changed;
-    for (size_t k = 1; k < tour.size(); ++k) changed = Tighten(tour[k - 1], tour[k]) || changed;
-    if (scenario_.closed()) {
-      const int to = scenario_.free_start ? tour.front() : start_;
-      if (to != tour.back()) changed = Tighten(tour.back(), to) || changed;
-    }
+    const auto tighten = [&](const std::vector<int>& from, const std::vector<int>& to) {
+      for (const int x : from)
+        for (const int y : to)
+          if (x != y) changed = Tighten(x, y) || changed;
+    };
+    const std::vector<int> start{start_};
+    if (start_ >= 0) tighten(start, stages.front());
+    for (size_t k = 1; k < stages.size(); ++k) tighten(stages[k - 1], stages[k]);
+    if (scenario_.closed()) tighten(stages.back(), scenario_.free_start ? stages.front() : start);
     return changed;
   }
 
@@ -698,14 +705,24 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     }
     relax.Drop(sol.hopeless);
     relax.RaiseFirstBounds(sol.first_lb);
-    relax.TightenAlong(sol.pieces);
+    std::vector<std::vector<int>> stages;
+    for (const int p : sol.pieces) stages.push_back({p});
+    relax.TightenAlong(stages);
     bool split = true;
-    for (int p : sol.pieces) split = relax.Split(p) && split;
+    for (auto& stage : stages) {
+      std::vector<int> children;
+      split = relax.Split(stage.front(), &children) && split;
+      if (!children.empty()) stage = children;
+    }
     if (!split) {
       out.status = PlanStatus::kNodeLimit;
       out.message = "bound: max_cells reached";
       break;
     }
+    // The next relaxed optimum most likely runs through the children in the same order: their
+    // edges are tightened now rather than found loose by the next solve.
+    relax.ComputeEdges();
+    relax.TightenAlong(stages);
   }
   out.cells = relax.live_cells();
   return out;

@@ -37,9 +37,13 @@
 //     mod_2pi over an interval containing a multiple of 2 pi is 0. Intervals are widened by
 //     1e-9 rad and 1e-12 rho before use, so rounding cannot push a bound above a true length.
 //  4. Every path is also at least as long as the straight distance: min |d| = |c1 - c0| - r.
-//  5. Branch and bound splits the box (a heading interval in halves, the displacement disk into
-//     seven disks of half its radius, which cover it) and returns the least bound over the
-//     boxes left, never more than the best exact length found at a box's centre.
+//  5. Branch and bound splits the pair into boxes, each a pair of sub-cells whose union covers
+//     it: a heading interval in halves; a footprint cell's segment in halves (the sub-cells are
+//     FootprintCell of the parts, so each box keeps the coupling of position and heading); a
+//     plain cell's disk into seven disks of half its radius, which cover it (for two plain
+//     cells all position freedom is first moved to one end, a disk of radius r0 + r1, by step
+//     1). It returns the least bound over the boxes left, never more than the best exact
+//     length found at a configuration pair of a box (its cells' centres and middle headings).
 //  6. A cell may also give disks holding its left and right turning circles' centres,
 //     p + rho n(theta) and p - rho n(theta), over its configurations. Step 3's w is the
 //     difference of one circle centre of each end, so it lies in the difference of those disks
@@ -74,6 +78,12 @@ struct Cell {
   double left_radius = 0.0;
   Eigen::Vector2d right_center = Eigen::Vector2d::Zero();
   double right_radius = 0.0;
+  /// Set by FootprintCell, whose arguments these are: the branch and bound then splits the
+  /// cell's segment and headings (a sub-cell is FootprintCell of the parts) instead of its
+  /// position disk, so that its boxes keep the coupling of position and heading.
+  bool footprint = false;
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b0 = Eigen::Vector2d::Zero(), b1 = Eigen::Vector2d::Zero();
 };
 
 /// The configurations that put `target` at a body point of the segment [b0, b1] (body frame:
@@ -94,7 +104,7 @@ struct EdgeBoundOptions {
   /// radii.
   double tolerance_rt = 1e-3;
   /// Boxes split at most this many times per edge (0: the bound of the whole cell pair only).
-  int max_splits = 16;
+  int max_splits = 48;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -222,10 +222,14 @@ double BoxBound(const Box& box, double rho, const CircleVectors* circles) {
   return std::max(0.0, std::max(euclid, words) * (1.0 - 1e-12));
 }
 
+bool OwnCircles(const Cell& cell, double rho) {
+  return cell.circles_rho > 0.0 && cell.circles_rho == rho;
+}
+
 // The disks of a cell's left and right circle centres: its own (header, 6) when given for
 // this turn radius, else those of its position disk and heading interval.
 std::pair<Disk, Disk> CircleDisks(const Cell& cell, double rho) {
-  if (cell.circles_rho == rho && cell.circles_rho > 0.0)
+  if (OwnCircles(cell, rho))
     return {{cell.left_center, cell.left_radius}, {cell.right_center, cell.right_radius}};
   const Disk n = NormalDisk(cell.heading_lo, std::min(cell.heading_width, kTwoPi));
   return {{cell.center + rho * n.c, cell.radius + rho * n.r},
@@ -284,6 +288,8 @@ Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
 }
 
 double IntervalLowerBound(const Cell& from, const Cell& to, double rho) {
+  // Without circle disks of their own, the cells' derived ones are step 3's: nothing to meet.
+  if (!OwnCircles(from, rho) && !OwnCircles(to, rho)) return BoxBound(WholeBox(from, to), rho, nullptr);
   const CircleVectors circles = CircleVectorsOf(from, to, rho);
   return BoxBound(WholeBox(from, to), rho, &circles);
 }
@@ -369,7 +375,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
   if (options.max_splits <= 0) return root.lb;
   // Plain cells: only the displacement matters (header, 1), so all position freedom goes to
   // one end, a disk of radius r0 + r1, and the search splits that one disk.
-  const auto plain = [rho](const Cell& c) { return !c.footprint && c.circles_rho != rho; };
+  const auto plain = [rho](const Cell& c) { return !c.footprint && !OwnCircles(c, rho); };
   if (plain(from) && plain(to)) {
     root.to.radius += root.from.radius;
     root.from.radius = 0.0;

@@ -22,7 +22,8 @@ void TourBoundOptions::Declare(OptionSet& set) {
           "heading intervals per boundary piece in the first partition", 1, 4096);
   set.Add("gap_tolerance", &gap_tolerance, "stop once upper / lower - 1 is at most this", 0.0,
           1.0);
-  set.Add("max_rounds", &max_rounds, "refinement rounds at most", 1, 100000000);
+  set.Add("max_rounds", &max_rounds,
+          "refinement rounds (splits of the relaxed optimum's cells) at most", 1, 100000000);
   set.Add("max_cells", &max_cells, "cells over all targets at most", 1, 100000);
   set.Add("max_states", &max_states, "states of one relaxed tour search at most", 1,
           int64_t{1} << 40);
@@ -667,7 +668,6 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
   for (;;) {
     relax.ComputeEdges();
     const auto sol = relax.Solve(deadline, upper_bound);
-    ++out.rounds;
     // Cells dropped earlier held no tour below the upper bound, a path's length (header).
     const double lower = std::min({sol.lower, relax.cap(), upper_bound});
     if (lower > out.lower_bound || out.progress.empty()) {
@@ -707,7 +707,11 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     relax.RaiseFirstBounds(sol.first_lb);
     std::vector<std::vector<int>> stages;
     for (const int p : sol.pieces) stages.push_back({p});
-    relax.TightenAlong(stages);
+    // A relaxed optimum through edges still at their interval bound is tightened and solved
+    // again before its cells are split: tightening often lifts such a tour far above the next
+    // one, and splitting its cells would refine where no short tour lies.
+    if (relax.TightenAlong(stages)) continue;
+    ++out.rounds;
     bool split = true;
     for (auto& stage : stages) {
       std::vector<int> children;

@@ -67,7 +67,7 @@ TEST(TourBound, NeverAboveAnyRegisteredPlannersPath) {
     double longest = 0.0;
     for (const auto& [name, length] : lengths) longest = std::max(longest, length);
     TourBoundOptions o = Quick();
-    o.max_rounds = 200;
+    o.max_rounds = 60;
     for (const TourBound& b : {TourLowerBound(s, Quick()), TourLowerBound(s, o, longest)}) {
       ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
       for (const auto& [name, length] : lengths) {
@@ -203,7 +203,7 @@ TEST(TourBound, FreeStartNeverAboveABruteForceGridTour) {
     s.regions = {0.4, 0.3 + 0.1 * k, 0.5};
     const double grid = BruteForceFreeTour(s, 12, 12);
     TourBoundOptions o;
-    o.max_rounds = 150;
+    o.max_rounds = 40;
     for (const double upper : {std::numeric_limits<double>::infinity(), grid}) {
       const TourBound b = TourLowerBound(s, o, upper);
       ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;

@@ -104,7 +104,7 @@ struct EdgeBoundOptions {
   /// radii.
   double tolerance_rt = 1e-3;
   /// Boxes split at most this many times per edge (0: the bound of the whole cell pair only).
-  int max_splits = 48;
+  int max_splits = 256;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

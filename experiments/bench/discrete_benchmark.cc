@@ -13,9 +13,11 @@
 // LRTA* (ours and the listing's) runs only on the sets of --lrta-sets (it need not converge on
 // 8 targets). `lrta`/`nilrta` run with the listing's heuristic and cull unless options are given
 // as name[key=value;...]. Planners are warmed up on the first scenario before timing, so the
-// optimal planner's one-off table build (reported) is not in its per-scenario times.
+// optimal planner's one-off table build (reported) is not in its per-scenario times. Each
+// finished column is reported on stderr with its wall time, as a full run takes 35-45 minutes.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -111,6 +113,15 @@ std::vector<Run> RunListing(const std::string& batch, const std::string& scen_fi
   return runs;
 }
 
+// One stderr line per finished column, so that a long run shows where it is.
+void Progress(const std::string& set, const std::string& label, size_t plans,
+              std::chrono::steady_clock::time_point start) {
+  const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "discrete_benchmark: set %s: %s done, %zu plans in %.1f s\n",
+               set.c_str(), label.c_str(), plans, s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -147,7 +158,16 @@ int main(int argc, char** argv) {
     else if (a == "--no-listing-lrta") listing_lrta = false;
     else if (a == "--lrta-sets") lrta_sets = next();
     else if (a == "--csv") csv = next();
-    else {
+    else if (a == "--help" || a == "-h") {
+      std::printf(
+          "usage: discrete_benchmark [--count N] [--first K] [--seed S] [--listing PATH]\n"
+          "         [--sets 3:300,3:400,8:400] [--planners a,b[key=value;...],...]\n"
+          "         [--lrta-wall S] [--lrta-sets 3:300,3:400] [--no-listing-lrta] [--csv FILE]\n"
+          "Runs the discrete planners and the thesis listing (when built) on the same seeded\n"
+          "scenarios, one set T:F (T targets, step F ft at Rt = 1700 ft) at a time, and prints\n"
+          "each set's table and the ratios ours / listing.\n");
+      return 0;
+    } else {
       std::cerr << "discrete_benchmark: unknown argument " << a << "\n";
       return 2;
     }
@@ -210,6 +230,7 @@ int main(int argc, char** argv) {
                           std::to_string(w.details["table_bytes"].get<double>() / 1e6) + " MB");
       }
       Column col{spec, {}};
+      const auto column_start = std::chrono::steady_clock::now();
       for (const Scenario& s : scenarios) {
         PlanOptions o = po;
         if (name == "lrta") o.time_limit_s = lrta_wall;
@@ -227,14 +248,20 @@ int main(int argc, char** argv) {
         run.proved = r.details.contains("proved_optimal") && r.details["proved_optimal"].get<bool>();
         col.runs.push_back(run);
       }
+      Progress(set, spec, col.runs.size(), column_start);
       cols.push_back(std::move(col));
     }
     const std::string scen_file = "/tmp/discrete_benchmark_" + std::to_string(getpid()) + ".txt";
     if (have_listing) {
       std::ofstream(scen_file) << sensepath::ScenariosToTargetsTxt(scenarios);
+      auto start = std::chrono::steady_clock::now();
       cols.push_back({"listing NILRTA*", RunListing(listing, scen_file, step_ft, "RUN_LIMIT", 60)});
-      if (listing_lrta && run_lrta)
+      Progress(set, "listing NILRTA*", cols.back().runs.size(), start);
+      if (listing_lrta && run_lrta) {
+        start = std::chrono::steady_clock::now();
         cols.push_back({"listing LRTA*", RunListing(listing, scen_file, step_ft, "DELTA_H_O", lrta_wall)});
+        Progress(set, "listing LRTA*", cols.back().runs.size(), start);
+      }
       std::remove(scen_file.c_str());
     }
 
@@ -319,6 +346,7 @@ int main(int argc, char** argv) {
       if (c.label.rfind("lrta", 0) == 0 || c.label.rfind("optimal", 0) == 0) ratio_line(&c, l_lr);
       if (c.label.rfind("optimal", 0) == 0) ratio_line(&c, l_ni);
     }
+    std::fflush(stdout);
   }
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);

@@ -709,8 +709,10 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     for (const int p : sol.pieces) stages.push_back({p});
     // A relaxed optimum through edges still at their interval bound is tightened and solved
     // again before its cells are split: tightening often lifts such a tour far above the next
-    // one, and splitting its cells would refine where no short tour lies.
-    if (relax.TightenAlong(stages)) continue;
+    // one, and splitting its cells would refine where no short tour lies. A free start's solve
+    // runs a programme per cell of its first set, too many to repeat per tightening: there the
+    // tour is tightened and split in the same round.
+    if (relax.TightenAlong(stages) && !scenario.free_start) continue;
     ++out.rounds;
     bool split = true;
     for (auto& stage : stages) {

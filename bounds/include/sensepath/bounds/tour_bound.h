@@ -28,10 +28,10 @@
 // cells (the relaxed generalized TSP, solved exactly by best-first search; its least open bound
 // when stopped early) is therefore a lower bound. An edge starts at the interval bound and is
 // raised by the branch and bound when a relaxed optimum runs through it (both bound the same
-// cell pair), so every solve gives a bound; a relaxed optimum with such loose edges is
-// tightened and solved again (finitely often: each pass tightens one of finitely many edges)
-// before refinement splits its cells; a child cell's edges keep at least their parent's bound,
-// so the bound never decreases.
+// cell pair), so every solve gives a bound; with a given start a relaxed optimum with such
+// loose edges is tightened and solved again (finitely often: each pass tightens one of
+// finitely many edges) before refinement splits its cells; a child cell's edges keep at least
+// their parent's bound, so the bound never decreases.
 // For a free start the relaxed tour is solved once per cell f of one set (the tour's first),
 // each run skipping states at g + h >= T, T a margin above the best tour so far (h the
 // admissible completion): every tour from f is then at least min(the best found from f, T at the
@@ -65,8 +65,8 @@ struct TourBoundOptions {
   int heading_pieces = 4;   ///< heading intervals per boundary piece in the first partition
   /// Stop once upper / lower - 1 is at most this (with an upper bound given).
   double gap_tolerance = 1e-3;
-  /// Refinement rounds, each splitting the cells of a relaxed optimum whose edges are all
-  /// tightened (the stop when no upper bound is given).
+  /// Refinement rounds, each splitting the cells of a relaxed optimum (the stop when no upper
+  /// bound is given).
   int max_rounds = 2000;
   int max_cells = 3000;     ///< cells over all targets (memory: their edges, max_cells^2)
   /// States of one relaxed tour search; a search stopped there still gives a valid bound.

@@ -144,8 +144,6 @@ class Relaxation {
     computed_ = n;
   }
 
-  // Splits a piece in two along its widest parameter (heading width in rho or the boundary
-  // piece's length); returns false when the cap on cells is reached.
   // Splits a piece in two along its widest parameter, appending the children to `children`;
   // returns false when the cap on cells is reached.
   bool Split(int index, std::vector<int>* children) {

@@ -25,10 +25,11 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("probes", &probes, "turns probed from the start and from every visit", 0, 3600);
   set.Add("probe_ahead", &probe_ahead, "targets after each visit that its probes look for", 0, 1000);
   set.Add("lns_remove", &lns_remove, "most visits removed and reinserted per search iteration", 1, 1000);
-  set.Add("lns_stall", &lns_stall, "search iterations without improvement that end a search", 1,
-          int64_t{1} << 40);
-  set.Add("lns_deviation", &lns_deviation,
-          "the search goes on from routes at most this much (relative) longer than its best", 0.0, 1.0);
+  set.Add("lns_iterations", &lns_iterations, "a search trial cools over this many iterations per target", 1,
+          int64_t{1} << 30);
+  set.Add("lns_trials", &lns_trials, "search trials in the first round (later rounds: one)", 1, 1000000);
+  set.Add("lns_temperature", &lns_temperature,
+          "starting temperature of a search trial, relative to the route length", 0.0, 1.0);
   set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
@@ -174,15 +175,33 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
   return out;
 }
 
+// The route flown through its visits, each a leg of a shortest Dubins path, skipping a visit
+// whose target (and those skipped before it) the leg from the last visit flown to the next
+// visit senses in passing: that leg is no longer than the two it replaces, and a visit placed
+// on a leg (Visits) would otherwise split it into pieces that end a rounding away from the
+// visit, where a shortest path has a segment of nearly zero length.
 Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
-  const Pose start = problem.ends() == Ends::kFreeStart ? visits.front().pose : problem.start();
+  const bool free = problem.ends() == Ends::kFreeStart;
+  const Pose start = free ? visits.front().pose : problem.start();
   Path path(start, problem.rho());
   Pose at = start;
   auto leg = [&](const Pose& to) {
     path.Append(dubins::DubinsShortest(at, to, problem.rho()).ToPath(at));
     at = to;
   };
-  for (const Sample& v : visits) leg(v.pose);
+  std::vector<int> skipped;
+  for (size_t k = free ? 1 : 0; k < visits.size(); ++k) {
+    const bool last = k + 1 == visits.size();
+    if (!last || problem.ends() != Ends::kOpen) {
+      const Pose& next = last ? start : visits[k + 1].pose;
+      skipped.push_back(visits[k].target);
+      if (std::all_of(skipped.begin(), skipped.end(), [&](int t) { return LegSenses(problem, at, next, t).has_value(); }))
+        continue;
+      skipped.pop_back();
+    }
+    leg(visits[k].pose);
+    skipped.clear();
+  }
   if (problem.ends() != Ends::kOpen) leg(start);
   return path;
 }
@@ -249,8 +268,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   const bool exact = fits();
 
   std::mt19937_64 rng(options.seed);
-  std::vector<Sample> visits;
-  for (int s : best.samples) visits.push_back(graph.sample(s));
+  std::vector<Sample> visits = Visits(graph, best);
   double length = best.length;
 
   LnsReport lns;
@@ -260,14 +278,14 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
-    Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, options_.lns_remove,
-                                                          options_.lns_stall, options_.lns_deviation, rng, budget, &lns);
+    const LnsOptions search{options_.lns_remove, options_.lns_iterations, rounds == 1 ? options_.lns_trials : 1,
+                            options_.lns_temperature};
+    Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, search, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;
     if (!found.samples.empty() && found.length < length) {
       best = found;
       length = found.length;
-      visits.clear();
-      for (int s : best.samples) visits.push_back(graph.sample(s));
+      visits = Visits(graph, best);
       budget.MarkBest();
     }
     if (time_up) break;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <span>
 
+#include "sensepath/core/sense.h"
 #include "sensepath/dubins/dubins_path.h"
 
 namespace sensepath::touring {
@@ -26,7 +27,82 @@ int Closing(const SampleGraph& g, const std::vector<int>& samples) {
 
 double Step(const SampleGraph& g, int a, int b) { return b == kNone ? 0.0 : g.cost(a, b); }
 
+const Pose& PoseOf(const SampleGraph& g, int a) {
+  return a == SampleGraph::kStart ? g.problem().start() : g.sample(a).pose;
+}
+
+// The legs of a route, as (from, to) nodes: from the start (unless the loop has a free start),
+// between consecutive visits, and back to the start or the first visit.
+std::vector<std::pair<int, int>> Legs(const SampleGraph& g, const std::vector<int>& samples) {
+  std::vector<std::pair<int, int>> legs;
+  if (samples.empty()) return legs;
+  if (g.problem().ends() != Ends::kFreeStart) legs.emplace_back(SampleGraph::kStart, samples.front());
+  for (size_t k = 0; k + 1 < samples.size(); ++k) legs.emplace_back(samples[k], samples[k + 1]);
+  if (const int back = Closing(g, samples); back != kNone) legs.emplace_back(samples.back(), back);
+  return legs;
+}
+
 }  // namespace
+
+std::optional<double> LegSenses(const Problem& problem, const Pose& from, const Pose& to, int t,
+                                double length) {
+  // Every point of the leg lies in the ellipse of foci `from` and `to` whose string is its
+  // length, so a disk farther out is not reached.
+  if (problem.is_disk(t) && length < kInf) {
+    const Eigen::Vector2d c = problem.scenario().targets[t];
+    const double reach = (c - from.position()).norm() + (c - to.position()).norm() - 2.0 * problem.disk_radius(t);
+    if (reach > length * (1.0 + 1e-9) + 1e-9) return std::nullopt;
+  }
+  const dubins::DubinsPath leg = dubins::DubinsShortest(from, to, problem.rho());
+  const auto kinds = dubins::Kinds(leg.word);
+  Pose at = from;
+  double s = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double piece = leg.t[k] * problem.rho();
+    if (piece <= 0.0) continue;
+    if (const auto hit = FirstSensing(at, kinds[k], piece, problem.rho(), problem.scenario(), t,
+                                      kPassSlack * problem.rho()))
+      return s + *hit;
+    at = Advance(at, kinds[k], piece, problem.rho());
+    s += piece;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> LegSenses(const SampleGraph& g, int a, int b, int t) {
+  return LegSenses(g.problem(), PoseOf(g, a), PoseOf(g, b), t, g.cost(a, b));
+}
+
+std::vector<Sample> Visits(const SampleGraph& g, const Route& route) {
+  const Problem& problem = g.problem();
+  const auto legs = Legs(g, route.samples);
+  std::vector<bool> visited(problem.size(), false);
+  for (int s : route.samples) visited[g.sample(s).target] = true;
+  // What each leg senses in passing, by arc length along it.
+  std::vector<std::vector<std::pair<double, int>>> passed(legs.size());
+  for (int t = 0; t < problem.size(); ++t) {
+    if (visited[t]) continue;
+    for (size_t k = 0; k < legs.size(); ++k)
+      if (const auto s = LegSenses(g, legs[k].first, legs[k].second, t)) {
+        passed[k].emplace_back(*s, t);
+        break;
+      }
+  }
+  std::vector<Sample> visits;
+  if (problem.ends() == Ends::kFreeStart && !route.samples.empty()) visits.push_back(g.sample(route.samples.front()));
+  for (size_t k = 0; k < legs.size(); ++k) {
+    std::sort(passed[k].begin(), passed[k].end());
+    const Pose& from = PoseOf(g, legs[k].first);
+    const Path leg = dubins::DubinsShortest(from, PoseOf(g, legs[k].second), problem.rho()).ToPath(from);
+    for (const auto& [s, t] : passed[k]) {
+      const Pose q = leg.PoseAt(s);
+      visits.push_back({t, q.heading, problem.BoundaryParameter(t, q), false, q});
+    }
+    // The last leg of a loop ends where the route began.
+    if (k + 1 < legs.size() || problem.ends() == Ends::kOpen) visits.push_back(g.sample(legs[k].second));
+  }
+  return visits;
+}
 
 SampleGraph::SampleGraph(const Problem& problem, const std::vector<Sample>& samples)
     : problem_(&problem), clusters_(problem.size()) {
@@ -211,72 +287,190 @@ Route SolveExact(const SampleGraph& g, Budget& budget) {
   return best;
 }
 
-Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, double deviation,
-          std::mt19937_64& rng, Budget& budget, LnsReport* report) {
-  const int n = g.problem().size();
+namespace {
+
+// Where target t adds least to the route `seq` (the neighbours' samples fixed): the slot before
+// seq[where] (or after the last visit) and the sample.
+struct Insertion {
+  double added = kInf;
+  size_t where = 0;
+  int pick = -1;
+};
+
+Insertion Cheapest(const SampleGraph& g, const std::vector<int>& seq, int t) {
   const bool free = g.problem().ends() == Ends::kFreeStart;
-  Route best = std::move(seed);
-  if (n < 2) return best;
-  Route current = best;
-  for (int64_t quiet = 0; quiet < stall; ++report->iterations) {
-    if (budget.TimeUp()) {
-      report->time_up = true;
+  Insertion best;
+  const size_t slots = free ? seq.size() : seq.size() + 1;
+  for (size_t p = 0; p < slots; ++p) {
+    const int prev = p == 0 ? (free ? seq.back() : SampleGraph::kStart) : seq[p - 1];
+    const int next = p < seq.size() ? seq[p]
+                     : g.problem().ends() == Ends::kClosed ? SampleGraph::kStart
+                                                           : kNone;
+    const double base = next == kNone ? 0.0 : g.cost(prev, next);
+    for (int s : g.cluster(t)) {
+      const double d = g.cost(prev, s) + Step(g, s, next) - base;
+      if (d < best.added) best = {d, p, s};
+    }
+  }
+  return best;
+}
+
+// A random index into a list sorted best first, biased towards its front (Ropke and Pisinger's
+// randomized choice, 2006): the cube of a uniform draw.
+size_t Biased(size_t size, std::mt19937_64& rng) {
+  const double y = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  return std::min(size - 1, static_cast<size_t>(y * y * y * static_cast<double>(size)));
+}
+
+// The k targets a search iteration removes, by one of four rules drawn at random (GLNS's
+// removals, Smith and Imeson 2017): random visits, a run of consecutive visits, the targets
+// nearest a random one (Shaw's relatedness), or the visits whose removal saves most.
+std::vector<int> Removal(const SampleGraph& g, const std::vector<int>& seq, int k, std::mt19937_64& rng) {
+  const bool free = g.problem().ends() == Ends::kFreeStart;
+  const int n = static_cast<int>(seq.size());
+  std::vector<int> targets(n), removed;
+  for (int j = 0; j < n; ++j) targets[j] = g.sample(seq[j]).target;
+  // Draws k of `ranked` (sorted best first) with the biased choice.
+  auto draw = [&](std::vector<int> ranked) {
+    while (static_cast<int>(removed.size()) < k) {
+      const size_t at = Biased(ranked.size(), rng);
+      removed.push_back(ranked[at]);
+      ranked.erase(ranked.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+  };
+  switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+    case 0:
+      std::shuffle(targets.begin(), targets.end(), rng);
+      removed.assign(targets.begin(), targets.begin() + k);
+      break;
+    case 1: {
+      const int at = std::uniform_int_distribution<int>(0, n - 1)(rng);
+      for (int j = 0; j < k; ++j) removed.push_back(targets[(at + j) % n]);
       break;
     }
-    std::vector<int> seq = current.samples;
-    const int k = std::uniform_int_distribution<int>(1, std::min(max_remove, n - 1))(rng);
-    std::vector<int> removed;
-    if (std::bernoulli_distribution(0.5)(rng)) {  // a run of consecutive visits
-      const int at = std::uniform_int_distribution<int>(0, n - 1)(rng);
-      for (int j = 0; j < k; ++j) removed.push_back(g.sample(seq[(at + j) % n]).target);
-    } else {
-      std::vector<int> all(n);
-      for (int j = 0; j < n; ++j) all[j] = g.sample(seq[j]).target;
-      std::shuffle(all.begin(), all.end(), rng);
-      removed.assign(all.begin(), all.begin() + k);
+    case 2: {
+      const auto& where = g.problem().scenario().targets;
+      const Eigen::Vector2d centre = where[targets[std::uniform_int_distribution<int>(0, n - 1)(rng)]];
+      std::sort(targets.begin(), targets.end(),
+                [&](int a, int b) { return (where[a] - centre).norm() < (where[b] - centre).norm(); });
+      removed.push_back(targets.front());
+      draw(std::vector<int>(targets.begin() + 1, targets.end()));
+      break;
     }
-    std::erase_if(seq, [&](int s) {
-      return std::find(removed.begin(), removed.end(), g.sample(s).target) != removed.end();
-    });
-    std::shuffle(removed.begin(), removed.end(), rng);
-    for (int t : removed) {
-      // Cheapest insertion with the neighbours' samples fixed.
-      double least = kInf;
-      size_t where = 0;
-      int pick = -1;
-      const size_t slots = free ? seq.size() : seq.size() + 1;
-      for (size_t p = 0; p < slots; ++p) {
-        const int prev = p == 0 ? (free ? seq.back() : SampleGraph::kStart) : seq[p - 1];
-        const int next = p < seq.size() ? seq[p]
-                         : g.problem().ends() == Ends::kClosed ? SampleGraph::kStart
-                                                               : kNone;
-        const double base = next == kNone ? 0.0 : g.cost(prev, next);
-        for (int s : g.cluster(t)) {
-          const double d = g.cost(prev, s) + Step(g, s, next) - base;
-          if (d < least) least = d, where = p, pick = s;
-        }
+    default: {
+      const int closing = Closing(g, seq);
+      std::vector<double> saving(g.problem().size(), 0.0);
+      for (int j = 0; j < n; ++j) {
+        const int prev = j > 0 ? seq[j - 1] : free ? seq.back() : SampleGraph::kStart;
+        const int next = j + 1 < n ? seq[j + 1] : closing;
+        saving[targets[j]] = g.cost(prev, seq[j]) + Step(g, seq[j], next) - Step(g, prev, next);
       }
-      seq.insert(seq.begin() + static_cast<std::ptrdiff_t>(where), pick);
+      std::sort(targets.begin(), targets.end(), [&](int a, int b) { return saving[a] > saving[b]; });
+      draw(targets);
+      break;
     }
-    Route candidate;
+  }
+  return removed;
+}
+
+// Whether some leg of the route senses target t in passing.
+bool Passed(const SampleGraph& g, const std::vector<int>& seq, int t) {
+  for (const auto& [a, b] : Legs(g, seq))
+    if (LegSenses(g, a, b, t)) return true;
+  return false;
+}
+
+// Completes a partial route: each target neither visited nor sensed in passing by a leg is
+// inserted where it adds least (in a random order, nearest first or farthest first: GLNS's
+// insertion rules), every sample is re-picked for the order (BestSamples), and, as that moves
+// the legs, the targets they no longer sense are inserted in turn.
+Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, std::mt19937_64& rng) {
+  const int n = g.problem().size();
+  const bool free = g.problem().ends() == Ends::kFreeStart;
+  for (;;) {
+    std::vector<bool> visited(n, false);
+    for (int s : seq) visited[g.sample(s).target] = true;
+    std::vector<int> missing;
+    for (int t = 0; t < n; ++t)
+      if (!visited[t]) missing.push_back(t);
+    if (rule == 0) std::shuffle(missing.begin(), missing.end(), rng);
+    while (!missing.empty()) {
+      std::erase_if(missing, [&](int t) { return !seq.empty() && Passed(g, seq, t); });
+      if (missing.empty()) break;
+      size_t which = 0;
+      Insertion ins = Cheapest(g, seq, missing[0]);
+      for (size_t r = 1; rule != 0 && r < missing.size(); ++r) {
+        const Insertion other = Cheapest(g, seq, missing[r]);
+        if (rule == 1 ? other.added < ins.added : other.added > ins.added) ins = other, which = r;
+      }
+      seq.insert(seq.begin() + static_cast<std::ptrdiff_t>(ins.where), ins.pick);
+      missing.erase(missing.begin() + static_cast<std::ptrdiff_t>(which));
+      visited[g.sample(ins.pick).target] = true;
+    }
+    Route route;
     if (free) {
       // Re-pick every sample but that of one visit, taken in turn at random as the anchor.
       const size_t at = std::uniform_int_distribution<size_t>(0, seq.size() - 1)(rng);
       std::rotate(seq.begin(), seq.begin() + static_cast<std::ptrdiff_t>(at), seq.end());
-      candidate = BestSamples(g, Order(g, Route{seq, 0.0}), seq.front());
+      route = BestSamples(g, Order(g, Route{seq, 0.0}), seq.front());
     } else {
-      candidate = BestSamples(g, Order(g, Route{seq, 0.0}));
+      route = BestSamples(g, Order(g, Route{seq, 0.0}));
     }
-    // Record-to-record travel (Dueck 1993): a route up to `deviation` longer than the best is
-    // still taken as the next one to perturb, so the search can leave a local optimum.
-    if (candidate.length < best.length * (1.0 - 1e-12)) {
-      best = candidate;
-      budget.MarkBest();
-      quiet = 0;
-    } else {
-      ++quiet;
+    bool all = true;
+    for (int t = 0; t < n && all; ++t) all = visited[t] || Passed(g, route.samples, t);
+    if (all) return route;
+    seq = route.samples;
+  }
+}
+
+}  // namespace
+
+Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19937_64& rng, Budget& budget,
+          LnsReport* report) {
+  const int n = g.problem().size();
+  Route best = std::move(seed);
+  if (n < 2) return best;
+  const int64_t schedule = std::max<int64_t>(1, options.iterations_per_target * n);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < options.trials; ++trial) {
+    Route current = best, trial_best = best;
+    // Simulated annealing (Kirkpatrick et al. 1983) as in GLNS: a route `temperature` (relative)
+    // longer is taken with probability 1/e at first, and the temperature falls geometrically to
+    // a thousandth of that over the schedule, so each trial wanders off the best route and
+    // settles in the basin it finds.
+    double temperature = options.temperature * best.length;
+    const double cooling = std::pow(1e-3, 1.0 / static_cast<double>(schedule));
+    // A trial ends after half its schedule without a new best of its own.
+    for (int64_t quiet = 0; quiet < schedule / 2; ++report->iterations, temperature *= cooling) {
+      if (budget.TimeUp()) {
+        report->time_up = true;
+        return best;
+      }
+      std::vector<int> seq = current.samples;
+      const int k = std::min(options.remove, static_cast<int>(seq.size()) - 1);
+      if (k >= 1) {
+        const std::vector<int> removed =
+            Removal(g, seq, std::uniform_int_distribution<int>(1, k)(rng), rng);
+        std::erase_if(seq, [&](int s) {
+          return std::find(removed.begin(), removed.end(), g.sample(s).target) != removed.end();
+        });
+      }
+      const int rule = std::uniform_int_distribution<int>(0, 2)(rng);
+      Route candidate = Repair(g, std::move(seq), rule, rng);
+      if (candidate.length < trial_best.length * (1.0 - 1e-12)) {
+        trial_best = candidate;
+        quiet = 0;
+        if (candidate.length < best.length * (1.0 - 1e-12)) {
+          best = candidate;
+          budget.MarkBest();
+        }
+      } else {
+        ++quiet;
+      }
+      const double worse = candidate.length - current.length;
+      if (worse <= 0.0 || (temperature > 0.0 && unit(rng) < std::exp(-worse / temperature)))
+        current = std::move(candidate);
     }
-    if (candidate.length <= best.length * (1.0 + deviation)) current = std::move(candidate);
   }
   return best;
 }

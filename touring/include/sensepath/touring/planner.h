@@ -43,10 +43,11 @@ struct TouringOptions {
   /// Turns probed from the start and from every visit (Problem::Probe; 0 = none).
   int probes = 36;
   int probe_ahead = 3;  ///< targets after each visit (in the route's order) its probes look for
-  int lns_remove = 8;          ///< most visits removed and reinserted per search iteration
-  int64_t lns_stall = 500;     ///< iterations without improvement that end a search
-  /// The search goes on from routes at most this much (relative) longer than its best.
-  double lns_deviation = 0.003;
+  int lns_remove = 8;  ///< most visits removed and reinserted per search iteration
+  /// A search trial cools over this many iterations per target (sample_graph.h: LnsOptions).
+  int64_t lns_iterations = 60;
+  int lns_trials = 4;  ///< search trials in the first round (later rounds: one)
+  double lns_temperature = 0.01;  ///< starting temperature of a trial, relative to the length
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

@@ -40,6 +40,8 @@ class Problem {
   double reference_heading() const { return reference_; }
   /// True when target i's set does not depend on the heading (a disk).
   bool is_disk(int i) const { return radius_[i] > 0.0; }
+  /// The radius of target i's disk (0 for the footprint).
+  double disk_radius(int i) const { return radius_[i]; }
   /// True when the start pose already senses target i (open paths and closed tours with a start).
   bool start_senses(int i) const { return start_senses_[i]; }
 

@@ -5,11 +5,12 @@
 // Oberlin and Darbha's sampling-based approach to the Dubins TSP with neighbourhoods, 2012).
 // Three searches over it: the exact dynamic programme over (visited set, last sample) of Held
 // and Karp, a large-neighbourhood search (remove and reinsert visits, then re-pick every sample
-// for the new order, in the spirit of Smith and Imeson's GLNS, 2017; record-to-record
-// acceptance) beyond it, and the
+// for the new order, after Smith and Imeson's GLNS, 2017) beyond it, and the
 // shortest choice of samples for a fixed order (a layered shortest path).
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -84,12 +85,37 @@ struct LnsReport {
   int64_t iterations = 0;
   bool time_up = false;
 };
-/// Large-neighbourhood search from `seed`: remove 1..max_remove visits (random ones or a run of
-/// consecutive ones), reinsert each where it adds least, re-pick the samples (BestSamples), and
-/// go on from the result when it is at most `deviation` (relative) longer than the best so far.
-/// Ends after `stall` iterations in a row without a new best.
-Route Lns(const SampleGraph& g, Route seed, int max_remove, int64_t stall, double deviation,
-          std::mt19937_64& rng, Budget& budget, LnsReport* report);
+struct LnsOptions {
+  int remove = 8;  ///< most visits removed and reinserted per iteration
+  /// A trial's cooling schedule lasts this many iterations per target; the trial ends after
+  /// half of it without a new best of its own.
+  int64_t iterations_per_target = 60;
+  int trials = 1;  ///< trials, each from the best route so far
+  /// The starting temperature relative to the route's length: a route this much longer is
+  /// taken with probability 1/e at first.
+  double temperature = 0.01;
+};
+/// Large-neighbourhood search from `seed` (GLNS's scheme, Smith and Imeson 2017): remove
+/// 1..remove visits (random ones, a run of consecutive ones, those nearest a random target, or
+/// those whose removal saves most), reinsert them one by one where each adds least (in a random
+/// order, nearest first or farthest first), re-pick every sample (BestSamples), and go on from
+/// the result by simulated-annealing acceptance.
+Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19937_64& rng, Budget& budget,
+          LnsReport* report);
+
+/// A target counts as sensed in passing when a leg comes this far (turning radii) inside its
+/// set, so that rounding cannot leave it unsensed when the leg is flown.
+inline constexpr double kPassSlack = -1e-6;
+/// Where the shortest Dubins path from `from` to `to` first senses target t in passing (arc
+/// length from `from`), if it does; `length`, the path's length when known, rules out far
+/// disks without flying it.
+std::optional<double> LegSenses(const Problem& problem, const Pose& from, const Pose& to, int t,
+                                double length = std::numeric_limits<double>::infinity());
+/// The same for the leg from sample a (or kStart) to sample b.
+std::optional<double> LegSenses(const SampleGraph& g, int a, int b, int t);
+/// A route's visits with the targets it does not visit, only senses in passing, added where its
+/// legs first sense them (the legs through them are no longer than the legs they split).
+std::vector<Sample> Visits(const SampleGraph& g, const Route& route);
 
 /// Targets of a route, in order.
 std::vector<int> Order(const SampleGraph& g, const Route& route);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <unordered_map>
 
 #include "sensepath/core/sense.h"
 #include "sensepath/dubins/dubins_path.h"
@@ -44,16 +45,18 @@ std::vector<std::pair<int, int>> Legs(const SampleGraph& g, const std::vector<in
 
 }  // namespace
 
-std::optional<double> LegSenses(const Problem& problem, const Pose& from, const Pose& to, int t,
-                                double length) {
-  // Every point of the leg lies in the ellipse of foci `from` and `to` whose string is its
-  // length, so a disk farther out is not reached.
-  if (problem.is_disk(t) && length < kInf) {
-    const Eigen::Vector2d c = problem.scenario().targets[t];
-    const double reach = (c - from.position()).norm() + (c - to.position()).norm() - 2.0 * problem.disk_radius(t);
-    if (reach > length * (1.0 + 1e-9) + 1e-9) return std::nullopt;
-  }
-  const dubins::DubinsPath leg = dubins::DubinsShortest(from, to, problem.rho());
+namespace {
+
+// Every point of a leg lies in the ellipse of foci `from` and `to` whose string is its length,
+// so a disk farther out is not reached.
+bool MayReach(const Problem& problem, const Pose& from, const Pose& to, int t, double length) {
+  if (!problem.is_disk(t) || !(length < kInf)) return true;
+  const Eigen::Vector2d c = problem.scenario().targets[t];
+  const double reach = (c - from.position()).norm() + (c - to.position()).norm() - 2.0 * problem.disk_radius(t);
+  return reach <= length * (1.0 + 1e-9) + 1e-9;
+}
+
+std::optional<double> FirstSensed(const Problem& problem, const Pose& from, const dubins::DubinsPath& leg, int t) {
   const auto kinds = dubins::Kinds(leg.word);
   Pose at = from;
   double s = 0.0;
@@ -67,6 +70,14 @@ std::optional<double> LegSenses(const Problem& problem, const Pose& from, const 
     s += piece;
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> LegSenses(const Problem& problem, const Pose& from, const Pose& to, int t,
+                                double length) {
+  if (!MayReach(problem, from, to, t, length)) return std::nullopt;
+  return FirstSensed(problem, from, dubins::DubinsShortest(from, to, problem.rho()), t);
 }
 
 std::optional<double> LegSenses(const SampleGraph& g, int a, int b, int t) {
@@ -105,7 +116,7 @@ std::vector<Sample> Visits(const SampleGraph& g, const Route& route) {
 }
 
 SampleGraph::SampleGraph(const Problem& problem, const std::vector<Sample>& samples)
-    : problem_(&problem), clusters_(problem.size()) {
+    : problem_(&problem), clusters_(problem.size()), runs_(problem.size()) {
   Extend(samples);
 }
 
@@ -132,6 +143,9 @@ int SampleGraph::Extend(const std::vector<Sample>& samples, const Budget* budget
   }
   const int first_new = size();
   for (const Sample& s : samples) {
+    auto& runs = runs_[s.target];
+    if (!runs.empty() && runs.back().first + runs.back().second == size()) ++runs.back().second;
+    else runs.emplace_back(size(), 1);
     clusters_[s.target].push_back(size());
     samples_.push_back(s);
   }
@@ -160,38 +174,49 @@ namespace {
 Route Layered(const SampleGraph& g, const std::vector<int>& order, const std::vector<int>& first,
               const std::vector<double>& enter) {
   const size_t n = order.size();
+  auto layer = [&](size_t k) -> const std::vector<int>& { return k == 0 ? first : g.cluster(order[k]); };
   std::vector<std::vector<double>> f(n);
-  std::vector<std::vector<int>> parent(n);
   f[0] = enter;
+  // Branch-free minima first (most of a search's time is spent here); the parents are found
+  // again on the way back, as the predecessor whose sum equals the minimum exactly.
   for (size_t k = 1; k < n; ++k) {
-    const auto& from = k == 1 ? first : g.cluster(order[k - 1]);
-    const auto& to = g.cluster(order[k]);
+    const auto &from = layer(k - 1), &to = layer(k);
     f[k].assign(to.size(), kInf);
-    parent[k].assign(to.size(), -1);
+    double* fk = f[k].data();
     for (size_t a = 0; a < from.size(); ++a) {
       const double fa = f[k - 1][a];
       if (!(fa < kInf)) continue;
-      for (size_t b = 0; b < to.size(); ++b) {
-        const double v = fa + g.cost(from[a], to[b]);
-        if (v < f[k][b]) f[k][b] = v, parent[k][b] = static_cast<int>(a);
+      const double* row = g.row(from[a]);
+      size_t b = 0;
+      for (const auto& [begin, count] : g.runs(order[k])) {
+        const double* r = row + begin;
+        double* out = fk + b;
+        for (int j = 0; j < count; ++j) out[j] = std::min(out[j], fa + r[j]);
+        b += static_cast<size_t>(count);
       }
     }
   }
-  const auto& last = n == 1 ? first : g.cluster(order[n - 1]);
+  const auto& last = layer(n - 1);
+  const int back = g.problem().ends() == Ends::kOpen     ? kNone
+                   : g.problem().ends() == Ends::kClosed ? SampleGraph::kStart
+                                                         : first.front();
   Route best;
   int arg = -1;
   for (size_t b = 0; b < last.size(); ++b) {
-    const int back = g.problem().ends() == Ends::kOpen     ? kNone
-                     : g.problem().ends() == Ends::kClosed ? SampleGraph::kStart
-                                                           : first.front();
     const double v = f[n - 1][b] + Step(g, last[b], back);
     if (v < best.length) best.length = v, arg = static_cast<int>(b);
   }
   if (arg < 0) return best;
   best.samples.assign(n, -1);
   for (size_t k = n; k-- > 0;) {
-    best.samples[k] = (k == 0 ? first : g.cluster(order[k]))[arg];
-    if (k > 0) arg = parent[k][arg];
+    best.samples[k] = layer(k)[arg];
+    if (k == 0) break;
+    const auto& from = layer(k - 1);
+    const double target = f[k][arg];
+    int parent = -1;
+    for (size_t a = 0; a < from.size() && parent < 0; ++a)
+      if (f[k - 1][a] + g.row(from[a])[best.samples[k]] == target) parent = static_cast<int>(a);
+    arg = parent;
   }
   return best;
 }
@@ -373,18 +398,51 @@ std::vector<int> Removal(const SampleGraph& g, const std::vector<int>& seq, int 
   return removed;
 }
 
-// Whether some leg of the route senses target t in passing.
-bool Passed(const SampleGraph& g, const std::vector<int>& seq, int t) {
-  for (const auto& [a, b] : Legs(g, seq))
-    if (LegSenses(g, a, b, t)) return true;
-  return false;
-}
+// What the legs between samples sense in passing, each leg flown once: a search meets the
+// same legs over and over.
+class PassCache {
+ public:
+  explicit PassCache(const SampleGraph& g) : g_(g), words_((g.problem().size() + 63) / 64) {}
+
+  // The targets some leg of the route senses in passing, as bits.
+  std::vector<uint64_t> Route(const std::vector<int>& seq) {
+    std::vector<uint64_t> bits(words_, 0);
+    for (const auto& [a, b] : Legs(g_, seq)) {
+      const std::vector<uint64_t>& leg = Leg(a, b);
+      for (size_t w = 0; w < words_; ++w) bits[w] |= leg[w];
+    }
+    return bits;
+  }
+
+ private:
+  const std::vector<uint64_t>& Leg(int a, int b) {
+    const uint64_t key = static_cast<uint64_t>(a + 1) * static_cast<uint64_t>(g_.size() + 1) + static_cast<uint64_t>(b + 1);
+    if (const auto it = legs_.find(key); it != legs_.end()) return it->second;
+    if (legs_.size() > (size_t{1} << 20)) legs_.clear();  // a bound on memory, not on correctness
+    std::vector<uint64_t> bits(words_, 0);
+    const Problem& problem = g_.problem();
+    const Pose &from = PoseOf(g_, a), &to = PoseOf(g_, b);
+    std::optional<dubins::DubinsPath> leg;
+    for (int t = 0; t < problem.size(); ++t) {
+      if (!MayReach(problem, from, to, t, g_.cost(a, b))) continue;
+      if (!leg) leg = dubins::DubinsShortest(from, to, problem.rho());
+      if (FirstSensed(problem, from, *leg, t)) bits[t / 64] |= uint64_t{1} << (t % 64);
+    }
+    return legs_.emplace(key, std::move(bits)).first->second;
+  }
+
+  const SampleGraph& g_;
+  size_t words_;
+  std::unordered_map<uint64_t, std::vector<uint64_t>> legs_;
+};
+
+bool Has(const std::vector<uint64_t>& bits, int t) { return bits[t / 64] >> (t % 64) & 1; }
 
 // Completes a partial route: each target neither visited nor sensed in passing by a leg is
 // inserted where it adds least (in a random order, nearest first or farthest first: GLNS's
 // insertion rules), every sample is re-picked for the order (BestSamples), and, as that moves
 // the legs, the targets they no longer sense are inserted in turn.
-Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, std::mt19937_64& rng) {
+Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, PassCache& passes, std::mt19937_64& rng) {
   const int n = g.problem().size();
   const bool free = g.problem().ends() == Ends::kFreeStart;
   for (;;) {
@@ -395,7 +453,8 @@ Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, std::mt19937_
       if (!visited[t]) missing.push_back(t);
     if (rule == 0) std::shuffle(missing.begin(), missing.end(), rng);
     while (!missing.empty()) {
-      std::erase_if(missing, [&](int t) { return !seq.empty() && Passed(g, seq, t); });
+      const std::vector<uint64_t> passed = passes.Route(seq);
+      std::erase_if(missing, [&](int t) { return Has(passed, t); });
       if (missing.empty()) break;
       size_t which = 0;
       Insertion ins = Cheapest(g, seq, missing[0]);
@@ -416,8 +475,9 @@ Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, std::mt19937_
     } else {
       route = BestSamples(g, Order(g, Route{seq, 0.0}));
     }
+    const std::vector<uint64_t> passed = passes.Route(route.samples);
     bool all = true;
-    for (int t = 0; t < n && all; ++t) all = visited[t] || Passed(g, route.samples, t);
+    for (int t = 0; t < n && all; ++t) all = visited[t] || Has(passed, t);
     if (all) return route;
     seq = route.samples;
   }
@@ -432,6 +492,7 @@ Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19
   if (n < 2) return best;
   const int64_t schedule = std::max<int64_t>(1, options.iterations_per_target * n);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  PassCache passes(g);
   for (int trial = 0; trial < options.trials; ++trial) {
     Route current = best, trial_best = best;
     // Simulated annealing (Kirkpatrick et al. 1983) as in GLNS: a route `temperature` (relative)
@@ -456,7 +517,7 @@ Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19
         });
       }
       const int rule = std::uniform_int_distribution<int>(0, 2)(rng);
-      Route candidate = Repair(g, std::move(seq), rule, rng);
+      Route candidate = Repair(g, std::move(seq), rule, passes, rng);
       if (candidate.length < trial_best.length * (1.0 - 1e-12)) {
         trial_best = candidate;
         quiet = 0;

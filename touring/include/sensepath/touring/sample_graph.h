@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "sensepath/core/planner.h"
@@ -49,9 +50,13 @@ class SampleGraph {
   const Sample& sample(int k) const { return samples_[k]; }
   /// The samples of target i.
   const std::vector<int>& cluster(int i) const { return clusters_[i]; }
+  /// The same samples as runs of consecutive indices (first, count), in order.
+  const std::vector<std::pair<int, int>>& runs(int i) const { return runs_[i]; }
   /// Dubins length from sample a to sample b; kStart stands for the start pose.
   double cost(int a, int b) const { return cost_[Node(a) * stride_ + Node(b)]; }
   static constexpr int kStart = -1;
+  /// The costs from sample a (or kStart) to every sample: row(a)[b] == cost(a, b).
+  const double* row(int a) const { return cost_.data() + Node(a) * stride_ + 1; }
 
   /// The length of a route (open, closed back to the start, or a free-start loop).
   double Length(const std::vector<int>& samples) const;
@@ -65,6 +70,7 @@ class SampleGraph {
   const Problem* problem_;
   std::vector<Sample> samples_;
   std::vector<std::vector<int>> clusters_;
+  std::vector<std::vector<std::pair<int, int>>> runs_;
   size_t stride_ = 0;
   std::vector<double> cost_;
 };

@@ -6,8 +6,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "sensepath/core/angle.h"
@@ -15,6 +18,7 @@
 #include "sensepath/discrete/register.h"
 #include "sensepath/dubins/dubins_path.h"
 #include "sensepath/touring/register.h"
+#include "support/cli.h"
 #include "support/dtspn.h"
 #include "support/scenarios.h"
 
@@ -49,6 +53,30 @@ TEST(Touring, DtspnToursAreNeverBelowTheLowerBoundAndWithinATenthPercentOfTheBes
     EXPECT_GE(r.length, t.lower_bound * (1.0 - 1e-9)) << t.name;
     EXPECT_LE(r.length, t.upper_bound * 1.001) << t.name;
   }
+}
+
+// The search over orders on an instance where most disks overlap (radius = turning radius = 1):
+// OptimalDTSPN's best tour visits 15 of its 25 regions and senses the other 10 in passing. A
+// search that makes every region a visit of its own, or stays in the first local optimum, ends
+// 5-9 % above that tour; one that lets legs sense regions in passing comes within a percent.
+TEST(Touring, FindsToursThroughOverlappingDisksWithinAPercentOfTheBestPublished) {
+  const std::string dir = std::filesystem::path(testing::DtspnDataDir()).parent_path() / "search";
+  std::istringstream csv(testing::Slurp(dir + "/reference.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  std::vector<std::string> f;
+  std::stringstream fields(row);
+  for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+  ASSERT_EQ(f.size(), 8u);  // name, n, turn_radius, delta, lower_bound, upper_bound, gap, time
+  const double rho = std::stod(f[2]), lower = std::stod(f[4]), upper = std::stod(f[5]);
+  const std::string file = dir + "/" + f[0] + ".txt";
+  const Scenario s = ParseDtspn(testing::Slurp(file), file, rho);
+  ASSERT_EQ(s.targets.size(), 25u);
+  const PlanResult r = Registry().Create("touring")->Plan(s);
+  ExpectValid(s, r);
+  EXPECT_GE(r.length, lower * (1.0 - 1e-9));
+  EXPECT_LE(r.length, upper * 1.01);
 }
 
 TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {

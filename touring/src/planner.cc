@@ -137,9 +137,21 @@ struct Refined {
 // parameter) around every visit, the best combination a layered shortest path over the grids.
 Refined Refine(const Problem& problem, std::vector<Sample> visits, double length, double step_psi,
                double step_u, double min_step, double keep, Budget& budget) {
+  // A target sensed in passing is not resampled but stays on the leg of the visits around it,
+  // which must still sense it after every step: resampling it on its own would pin that leg,
+  // which can only move through it by moves of all three visits together.
+  std::vector<Sample> kept;
+  std::vector<int> order, passed;
+  for (const Sample& v : visits) {
+    if (v.passing) {
+      passed.push_back(v.target);
+    } else {
+      kept.push_back(v);
+      order.push_back(v.target);
+    }
+  }
   Refined out{std::move(visits), length};
-  std::vector<int> order;
-  for (const Sample& v : out.visits) order.push_back(v.target);
+  if (kept.empty()) return out;
   while (step_psi >= min_step) {
     if (budget.TimeUpNow()) {
       out.time_up = true;
@@ -147,7 +159,7 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     }
     ++out.steps;
     std::vector<Sample> grid;
-    for (const Sample& v : out.visits) {
+    for (const Sample& v : kept) {
       grid.push_back(v);  // the incumbent first, so ties keep it
       if (v.at_start) continue;
       for (int a = -1; a <= 1; ++a)
@@ -159,11 +171,18 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     }
     const SampleGraph local(problem, grid);
     const Route r = BestSamples(local, order);
-    const double gain = out.length - r.length;
+    double gain = out.length - r.length;
     if (gain > 0.0) {
-      for (size_t k = 0; k < order.size(); ++k) out.visits[k] = local.sample(r.samples[k]);
-      out.length = r.length;
-      budget.MarkBest();
+      std::vector<Sample> moved;
+      for (int k : r.samples) moved.push_back(local.sample(k));
+      if (auto placed = WithPassed(problem, moved, passed)) {
+        kept = std::move(moved);
+        out.visits = std::move(*placed);
+        out.length = r.length;
+        budget.MarkBest();
+      } else {
+        gain = 0.0;
+      }
     }
     // A step that gains less than `keep` of the length is not worth repeating at this size
     // (else the search crawls along a slope in steps that shrink the length by rounding only).

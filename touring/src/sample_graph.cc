@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "sensepath/core/sense.h"
@@ -84,35 +85,52 @@ std::optional<double> LegSenses(const SampleGraph& g, int a, int b, int t) {
   return LegSenses(g.problem(), PoseOf(g, a), PoseOf(g, b), t, g.cost(a, b));
 }
 
-std::vector<Sample> Visits(const SampleGraph& g, const Route& route) {
-  const Problem& problem = g.problem();
-  const auto legs = Legs(g, route.samples);
-  std::vector<bool> visited(problem.size(), false);
-  for (int s : route.samples) visited[g.sample(s).target] = true;
+std::optional<std::vector<Sample>> WithPassed(const Problem& problem, const std::vector<Sample>& kept,
+                                              const std::vector<int>& passed) {
+  if (kept.empty()) return passed.empty() ? std::optional<std::vector<Sample>>(kept) : std::nullopt;
+  const bool free = problem.ends() == Ends::kFreeStart;
+  std::vector<Pose> stops;  // the legs run from each stop to the next
+  if (!free) stops.push_back(problem.start());
+  for (const Sample& v : kept) stops.push_back(v.pose);
+  if (problem.ends() != Ends::kOpen) stops.push_back(free ? kept.front().pose : problem.start());
+  std::vector<dubins::DubinsPath> legs;
+  for (size_t k = 0; k + 1 < stops.size(); ++k) legs.push_back(dubins::DubinsShortest(stops[k], stops[k + 1], problem.rho()));
   // What each leg senses in passing, by arc length along it.
-  std::vector<std::vector<std::pair<double, int>>> passed(legs.size());
-  for (int t = 0; t < problem.size(); ++t) {
-    if (visited[t]) continue;
-    for (size_t k = 0; k < legs.size(); ++k)
-      if (const auto s = LegSenses(g, legs[k].first, legs[k].second, t)) {
-        passed[k].emplace_back(*s, t);
-        break;
-      }
+  std::vector<std::vector<std::pair<double, int>>> on(legs.size());
+  for (int t : passed) {
+    bool found = false;
+    for (size_t k = 0; k < legs.size() && !found; ++k)
+      if (MayReach(problem, stops[k], stops[k + 1], t, legs[k].length()))
+        if (const auto s = FirstSensed(problem, stops[k], legs[k], t)) on[k].emplace_back(*s, t), found = true;
+    if (!found) return std::nullopt;
   }
   std::vector<Sample> visits;
-  if (problem.ends() == Ends::kFreeStart && !route.samples.empty()) visits.push_back(g.sample(route.samples.front()));
+  if (free) visits.push_back(kept.front());
   for (size_t k = 0; k < legs.size(); ++k) {
-    std::sort(passed[k].begin(), passed[k].end());
-    const Pose& from = PoseOf(g, legs[k].first);
-    const Path leg = dubins::DubinsShortest(from, PoseOf(g, legs[k].second), problem.rho()).ToPath(from);
-    for (const auto& [s, t] : passed[k]) {
+    std::sort(on[k].begin(), on[k].end());
+    const Path leg = legs[k].ToPath(stops[k]);
+    for (const auto& [s, t] : on[k]) {
       const Pose q = leg.PoseAt(s);
-      visits.push_back({t, q.heading, problem.BoundaryParameter(t, q), false, q});
+      visits.push_back({t, q.heading, problem.BoundaryParameter(t, q), false, q, true});
     }
-    // The last leg of a loop ends where the route began.
-    if (k + 1 < legs.size() || problem.ends() == Ends::kOpen) visits.push_back(g.sample(legs[k].second));
+    // The kept visit this leg ends at (free: the last leg closes on the first).
+    const size_t at = free ? k + 1 : k;
+    if (at < kept.size()) visits.push_back(kept[at]);
   }
   return visits;
+}
+
+std::vector<Sample> Visits(const SampleGraph& g, const Route& route) {
+  std::vector<Sample> kept;
+  std::vector<bool> visited(g.problem().size(), false);
+  for (int s : route.samples) kept.push_back(g.sample(s)), visited[g.sample(s).target] = true;
+  std::vector<int> passed;
+  for (int t = 0; t < g.problem().size(); ++t)
+    if (!visited[t]) passed.push_back(t);
+  auto visits = WithPassed(g.problem(), kept, passed);
+  // The search kept only routes whose legs sense every target they do not visit.
+  if (!visits) throw std::logic_error("touring: a route misses a target it counted as sensed in passing");
+  return *visits;
 }
 
 SampleGraph::SampleGraph(const Problem& problem, const std::vector<Sample>& samples)

@@ -28,6 +28,9 @@ struct Sample {
   double u = 0.0;          ///< boundary parameter (Problem::Configuration)
   bool at_start = false;   ///< the start pose itself, which already senses the target
   Pose pose;
+  /// A point of the leg between the visits around it, where that leg senses the target in
+  /// passing (Visits).
+  bool passing = false;
 };
 
 /// An order with one sample per visit.
@@ -119,8 +122,12 @@ std::optional<double> LegSenses(const Problem& problem, const Pose& from, const 
                                 double length = std::numeric_limits<double>::infinity());
 /// The same for the leg from sample a (or kStart) to sample b.
 std::optional<double> LegSenses(const SampleGraph& g, int a, int b, int t);
-/// A route's visits with the targets it does not visit, only senses in passing, added where its
-/// legs first sense them (the legs through them are no longer than the legs they split).
+/// The visits `kept` (in order) with each target of `passed` added, flagged `passing`, where
+/// the legs between them first sense it (the legs through it are no longer than the one they
+/// split); nullopt when no leg senses one of them.
+std::optional<std::vector<Sample>> WithPassed(const Problem& problem, const std::vector<Sample>& kept,
+                                              const std::vector<int>& passed);
+/// A route's visits with the targets it only senses in passing added (WithPassed).
 std::vector<Sample> Visits(const SampleGraph& g, const Route& route);
 
 /// Targets of a route, in order.

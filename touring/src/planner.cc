@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "sensepath/core/angle.h"
@@ -126,6 +127,20 @@ std::vector<int> GreedyOrder(const Scenario& scenario) {
   return order;
 }
 
+// The length of the route through `visits` (Dubins legs, closed as the problem's ends say).
+double RouteLength(const Problem& problem, const std::vector<Sample>& visits) {
+  const bool free = problem.ends() == Ends::kFreeStart;
+  Pose at = free ? visits.front().pose : problem.start();
+  double length = 0.0;
+  for (const Sample& v : visits) {
+    length += dubins::DubinsShortestLength(at, v.pose, problem.rho());
+    at = v.pose;
+  }
+  if (problem.ends() != Ends::kOpen)
+    length += dubins::DubinsShortestLength(at, free ? visits.front().pose : problem.start(), problem.rho());
+  return length;
+}
+
 struct Refined {
   std::vector<Sample> visits;
   double length = 0.0;
@@ -175,13 +190,30 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     if (gain > 0.0) {
       std::vector<Sample> moved;
       for (int k : r.samples) moved.push_back(local.sample(k));
-      if (auto placed = WithPassed(problem, moved, passed)) {
+      double moved_length = r.length;
+      std::optional<std::vector<Sample>> placed;
+      // Where a moved leg no longer senses its target, the two visits around it go back to
+      // where they were, which restores that leg, until every one is sensed again.
+      while (!(placed = WithPassed(problem, moved, passed))) {
+        int at = -1;  // kept visits before the one being looked at
+        for (const Sample& v : out.visits) {
+          if (!v.passing) {
+            ++at;
+            continue;
+          }
+          if (WithPassed(problem, moved, {v.target})) continue;
+          const int m = static_cast<int>(kept.size()), free = problem.ends() == Ends::kFreeStart;
+          for (int j : {at, at + 1})
+            if (free || (j >= 0 && j < m)) moved[(j + m) % m] = kept[(j + m) % m];
+        }
+        moved_length = RouteLength(problem, moved);
+      }
+      gain = out.length - moved_length;
+      if (gain > 0.0) {
         kept = std::move(moved);
         out.visits = std::move(*placed);
-        out.length = r.length;
+        out.length = moved_length;
         budget.MarkBest();
-      } else {
-        gain = 0.0;
       }
     }
     // A step that gains less than `keep` of the length is not worth repeating at this size
@@ -194,11 +226,10 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
   return out;
 }
 
-// The route flown through its visits, each a leg of a shortest Dubins path, skipping a visit
-// whose target (and those skipped before it) the leg from the last visit flown to the next
-// visit senses in passing: that leg is no longer than the two it replaces, and a visit placed
-// on a leg (Visits) would otherwise split it into pieces that end a rounding away from the
-// visit, where a shortest path has a segment of nearly zero length.
+// The route flown through its visits, each a leg of a shortest Dubins path, but for the
+// visits sensed in passing: the leg from the visit before them to the one after them senses
+// them (WithPassed), and flying to such a point would split that leg into pieces of which one
+// may have a segment of nearly zero length, which a shortest path can round into a full turn.
 Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
   const bool free = problem.ends() == Ends::kFreeStart;
   const Pose start = free ? visits.front().pose : problem.start();
@@ -208,20 +239,25 @@ Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
     path.Append(dubins::DubinsShortest(at, to, problem.rho()).ToPath(at));
     at = to;
   };
-  std::vector<int> skipped;
+  std::vector<const Sample*> passing;
+  auto fly_to = [&](const Pose& to) {
+    const bool sensed = std::all_of(passing.begin(), passing.end(), [&](const Sample* v) {
+      return LegSenses(problem, at, to, v->target).has_value();
+    });
+    if (!sensed)  // not a route of WithPassed: each visit is flown to
+      for (const Sample* v : passing) leg(v->pose);
+    passing.clear();
+    leg(to);
+  };
   for (size_t k = free ? 1 : 0; k < visits.size(); ++k) {
-    const bool last = k + 1 == visits.size();
-    if (!last || problem.ends() != Ends::kOpen) {
-      const Pose& next = last ? start : visits[k + 1].pose;
-      skipped.push_back(visits[k].target);
-      if (std::all_of(skipped.begin(), skipped.end(), [&](int t) { return LegSenses(problem, at, next, t).has_value(); }))
-        continue;
-      skipped.pop_back();
-    }
-    leg(visits[k].pose);
-    skipped.clear();
+    if (visits[k].passing) passing.push_back(&visits[k]);
+    else fly_to(visits[k].pose);
   }
-  if (problem.ends() != Ends::kOpen) leg(start);
+  if (problem.ends() != Ends::kOpen) {
+    fly_to(start);
+  } else {
+    for (const Sample* v : passing) leg(v->pose);
+  }
   return path;
 }
 
@@ -330,7 +366,11 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     if (time_up || converged) break;
     // The refined visits join the samples, so the next search sees the route exactly and may
     // reorder it, with what probes from each visit sense of the next three targets.
-    std::vector<Sample> added = visits, probed;
+    // Not the points sensed in passing: the legs through them are the search's to find.
+    std::vector<Sample> added, probed;
+    for (const Sample& v : visits)
+      if (!v.passing) added.push_back(v);
+    const int kept = static_cast<int>(added.size());
     for (int k = 0; k < n; ++k) {
       std::vector<int> next;
       for (int j = k + 1; j < std::min(n, k + 1 + options_.probe_ahead); ++j) next.push_back(visits[j].target);
@@ -349,7 +389,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       break;
     }
     best.samples.clear();
-    for (int k = 0; k < n; ++k) best.samples.push_back(first + k);
+    for (int k = 0; k < kept; ++k) best.samples.push_back(first + k);
     best.length = graph.Length(best.samples);
   }
 

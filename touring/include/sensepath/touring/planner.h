@@ -6,7 +6,10 @@
 // search). The best route is then refined with its order fixed: around every visit a 3 x 3
 // grid of headings and boundary positions is resampled, the best choice over all visits at
 // once is a layered shortest path, and the grid shrinks by half whenever it brings nothing,
-// down to `min_step_rad`. The refined visits join the samples, with the configurations at which
+// down to `min_step_rad`. A target the search leaves to be sensed in passing (a leg between two
+// visits crosses its set) is not resampled: it stays where the leg senses it, a step whose legs
+// miss it puts the two visits around it back, and the flown path goes through the leg rather
+// than to it. The refined visits join the samples, with the configurations at which
 // a turn or a turn and a straight leaving each visit first senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
@@ -47,7 +50,7 @@ struct TouringOptions {
   /// A search trial cools over this many iterations per target (sample_graph.h: LnsOptions).
   int64_t lns_iterations = 60;
   int lns_trials = 4;  ///< search trials in the first round (later rounds: one)
-  double lns_temperature = 0.01;  ///< starting temperature of a trial, relative to the length
+  double lns_temperature = 0.1;  ///< starting temperature of a trial, relative to the length
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

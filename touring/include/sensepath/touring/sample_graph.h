@@ -102,7 +102,7 @@ struct LnsOptions {
   int trials = 1;  ///< trials, each from the best route so far
   /// The starting temperature relative to the route's length: a route this much longer is
   /// taken with probability 1/e at first.
-  double temperature = 0.01;
+  double temperature = 0.1;
 };
 /// Large-neighbourhood search from `seed` (GLNS's scheme, Smith and Imeson 2017): remove
 /// 1..remove visits (random ones, a run of consecutive ones, those nearest a random target, or

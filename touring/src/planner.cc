@@ -202,9 +202,11 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
             continue;
           }
           if (WithPassed(problem, moved, {v.target})) continue;
-          const int m = static_cast<int>(kept.size()), free = problem.ends() == Ends::kFreeStart;
+          // The leg from the visit before to the one after (a loop's wraps around).
+          const int m = static_cast<int>(kept.size());
+          const bool loop = problem.ends() == Ends::kFreeStart;
           for (int j : {at, at + 1})
-            if (free || (j >= 0 && j < m)) moved[(j + m) % m] = kept[(j + m) % m];
+            if (loop || (j >= 0 && j < m)) moved[(j + m) % m] = kept[(j + m) % m];
         }
         moved_length = RouteLength(problem, moved);
       }

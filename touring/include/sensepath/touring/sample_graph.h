@@ -6,7 +6,10 @@
 // Three searches over it: the exact dynamic programme over (visited set, last sample) of Held
 // and Karp, a large-neighbourhood search (remove and reinsert visits, then re-pick every sample
 // for the new order, after Smith and Imeson's GLNS, 2017) beyond it, and the
-// shortest choice of samples for a fixed order (a layered shortest path).
+// shortest choice of samples for a fixed order (a layered shortest path). The search's routes
+// may leave out a target that one of their legs senses in passing (where sets overlap, the
+// shortest tours cross many of them), which a route of one sample per cluster can only
+// approximate, a grid step off each leg.
 
 #include <cstdint>
 #include <limits>
@@ -106,9 +109,11 @@ struct LnsOptions {
 };
 /// Large-neighbourhood search from `seed` (GLNS's scheme, Smith and Imeson 2017): remove
 /// 1..remove visits (random ones, a run of consecutive ones, those nearest a random target, or
-/// those whose removal saves most), reinsert them one by one where each adds least (in a random
-/// order, nearest first or farthest first), re-pick every sample (BestSamples), and go on from
-/// the result by simulated-annealing acceptance.
+/// those whose removal saves most), reinsert one by one each target that no leg of the rest
+/// senses in passing, where it adds least (in a random order, nearest first or farthest
+/// first), re-pick every sample (BestSamples; the targets the moved legs no longer sense are
+/// inserted in turn), and go on from the result by simulated-annealing acceptance. The routes
+/// it returns may leave out targets their legs sense (Visits adds them back).
 Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19937_64& rng, Budget& budget,
           LnsReport* report);
 

@@ -63,7 +63,8 @@ sensepath_add_test(search_test
   LIBS sensepath::search)
 
 sensepath_add_test(linkage_test
-  SOURCES linkage/linkage_segment_test.cc linkage/planners_test.cc linkage/limits_test.cc
+  SOURCES linkage/linkage_segment_test.cc linkage/gradient_test.cc linkage/planners_test.cc
+          linkage/limits_test.cc
   LIBS sensepath::linkage sensepath_test_support)
 
 # End-to-end tests of the experiment verbs and the quick figure pipeline.

@@ -1,6 +1,7 @@
 #include "sensepath/linkage/linkage_string.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -103,6 +104,38 @@ double LinkageStringLength(const LinkageProblem& p, const std::vector<int>& orde
   Pose pose = p.start;
   for (int k = 0; k < p.size(); ++k) {
     const LinkageSegment s = Segment(p, k, order[k], pose, x);
+    total += s.length();
+    pose = s.end;
+  }
+  return total;
+}
+
+double LinkageStringLengthAndGradient(const LinkageProblem& p, const std::vector<int>& order,
+                                      const std::vector<double>& x, double* grad) {
+  CheckSizes(p, order, x);
+  const int n = p.size(), dim = p.dim();
+  std::fill(grad, grad + dim, 0.0);
+  // d(x, y, heading of the current pose) / d x_j, for every variable j.
+  std::vector<std::array<double, 3>> dpose(dim, {0.0, 0.0, 0.0});
+  double total = 0.0;
+  Pose pose = p.start;
+  for (int k = 0; k < n; ++k) {
+    const LinkageSegment s = Segment(p, k, order[k], pose, x);
+    const LinkageDerivatives d = DifferentiateLinkage(s, p.targets[order[k]], p.turn_radius);
+    // d offset / d theta_k (a free offset), else the offset is fixed.
+    const double doffset =
+        p.free_offset ? 0.5 * (p.free_offset->hi - p.free_offset->lo) * std::cos(x[n + k]) : 0.0;
+    for (int j = 0; j < dim; ++j) {
+      const std::array<double, 5> in = {dpose[j][0], dpose[j][1], dpose[j][2], j == k ? 1.0 : 0.0,
+                                        p.free_offset && j == n + k ? doffset : 0.0};
+      auto dot = [&in](const std::array<double, 5>& row) {
+        double v = 0.0;
+        for (int i = 0; i < 5; ++i) v += row[i] * in[i];
+        return v;
+      };
+      grad[j] += dot(d.length);
+      dpose[j] = {dot(d.x), dot(d.y), dot(d.heading)};
+    }
     total += s.length();
     pose = s.end;
   }

@@ -64,7 +64,9 @@ class LinkageParameterization : public search::Parameterization {
     // The objective holds its own copy of the problem: it may outlive this object.
     return {[p = problem_, order](const std::vector<double>& x) {
       return LinkageStringLength(p, order, x);
-    }, {}};
+    }, [p = problem_, order](const std::vector<double>& x, double* grad) {
+      return LinkageStringLengthAndGradient(p, order, x, grad);
+    }};
   }
   Path PathAt(const std::vector<int>& order, const std::vector<double>& x) const override {
     return frame_.FromUnit(BuildLinkageString(problem_, order, x).ToPath(problem_.start, problem_.turn_radius));

@@ -19,6 +19,7 @@
 // moved far enough, or by the other second-turn direction when that one closes.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,17 @@ struct LinkageSegment {
 std::optional<LinkageSegment> SolveLinkage(const Pose& start, const Eigen::Vector2d& target,
                                            double phi1, int second_turn, SensorPoint sensor,
                                            double turn_radius, bool lengthen);
+
+/// The derivatives of a segment's length and end pose Ps (x, y, heading), each with respect to
+/// (start x, start y, start heading, phi1, sensor offset) in that order. Inside one
+/// configuration (the same second-turn direction, sensor point and lengthening, the first turn on
+/// the same side of phi1 = pi) the segment is smooth in them; `seg` is one SolveLinkage or
+/// BestLinkage built, to `target` with `turn_radius`.
+struct LinkageDerivatives {
+  std::array<double, 5> length{}, x{}, y{}, heading{};
+};
+LinkageDerivatives DifferentiateLinkage(const LinkageSegment& seg, const Eigen::Vector2d& target,
+                                        double turn_radius);
 
 /// How a broken linkage is repaired (§2.3).
 enum class BreakageFix {

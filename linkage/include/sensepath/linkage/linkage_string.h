@@ -67,6 +67,10 @@ LinkageString BuildLinkageString(const LinkageProblem& problem, const std::vecto
                                  const std::vector<double>& x);
 double LinkageStringLength(const LinkageProblem& problem, const std::vector<int>& order,
                            const std::vector<double>& x);
+/// The length and its gradient in x into grad[0..dim-1], by the chain rule through the segments
+/// (each one's DifferentiateLinkage): exact wherever every segment stays in one configuration.
+double LinkageStringLengthAndGradient(const LinkageProblem& problem, const std::vector<int>& order,
+                                      const std::vector<double>& x, double* grad);
 
 
 }  // namespace sensepath::linkage

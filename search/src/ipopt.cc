@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <sstream>
+#include <utility>
 
 #include "sensepath/core/angle.h"
 #include "sensepath/search/grid.h"
@@ -19,17 +22,28 @@ namespace {
 using ::Ipopt::Index;
 using ::Ipopt::Number;
 
+// One problem after another: Ipopt re-solves the same TNLP object (ReOptimizeTNLP), so each
+// solve sets the evaluator, start and scale here first.
 class ObjectiveNlp : public ::Ipopt::TNLP {
  public:
-  ObjectiveNlp(Evaluator& eval, double fd_step, std::vector<double> start, double scale,
-               int stall_iterations, double stall_tol)
-      : eval_(eval), fd_step_(fd_step), start_(std::move(start)), scale_(scale),
-        stall_iterations_(stall_iterations), stall_tol_(stall_tol) {}
+  explicit ObjectiveNlp(int dim) : dim_(dim) {}
+  void Reset(Evaluator& eval, double fd_step, std::vector<double> start, double scale,
+             int stall_iterations, double stall_tol) {
+    eval_ = &eval;
+    fd_step_ = fd_step;
+    start_ = std::move(start);
+    scale_ = scale;
+    stall_iterations_ = stall_iterations;
+    stall_tol_ = stall_tol;
+    best_ = std::numeric_limits<double>::infinity();
+    since_ = 0;
+    stalled_ = false;
+  }
   bool stalled() const { return stalled_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = eval_.dim();
+    n = dim_;
     m = 0;
     nnz_jac_g = 0;
     nnz_h_lag = 0;
@@ -39,7 +53,7 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
     // Periodic variables: a box of +- pi around the start, so that a minimum across the
     // 0 / 2 pi seam is inside it (f wraps the variables).
-    const SearchBounds& b = eval_.bounds();
+    const SearchBounds& b = eval_->bounds();
     for (Index i = 0; i < n; ++i) {
       x_l[i] = b.periodic ? start_[i] - kPi : b.lower[i];
       x_u[i] = b.periodic ? start_[i] + kPi : b.upper[i];
@@ -51,22 +65,15 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
     for (Index i = 0; i < n; ++i) x[i] = start_[i];
     return true;
   }
+  // The objective is divided by a length of its own (the best value so far), so that Ipopt
+  // sees the same problem in any unit: its tolerances are absolute.
   bool eval_f(Index n, const Number* x, bool, Number& obj) override {
-    obj = eval_(std::vector<double>(x, x + n));
+    obj = (*eval_)(std::vector<double>(x, x + n)) / scale_;
     return std::isfinite(obj);
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
-    return eval_.Gradient(std::vector<double>(x, x + n), fd_step_, grad);
-  }
-  // The objective divided by a length of its own (the best value so far), so that Ipopt sees
-  // the same problem in any unit: its default gradient-based scaling acts only on gradients
-  // above 100, in whatever unit the lengths are, and so converged differently in feet and in
-  // turning radii.
-  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index, Number*,
-                              bool& use_g_scaling, Index, Number*) override {
-    obj_scaling = 1.0 / scale_;
-    use_x_scaling = false;
-    use_g_scaling = false;
+    if (!eval_->Gradient(std::vector<double>(x, x + n), fd_step_, grad)) return false;
+    for (Index i = 0; i < n; ++i) grad[i] /= scale_;
     return true;
   }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
@@ -79,7 +86,8 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const ::Ipopt::IpoptData*,
                              ::Ipopt::IpoptCalculatedQuantities*) override {
     if (stall_iterations_ <= 0) return true;
-    if (obj_value < best_ - stall_tol_ * std::abs(best_)) {
+    // (The first iterate always improves on the infinite best; inf - inf would not compare.)
+    if (!std::isfinite(best_) || obj_value < best_ - stall_tol_ * std::abs(best_)) {
       best_ = obj_value;
       since_ = 0;
     } else if (++since_ >= stall_iterations_) {
@@ -93,15 +101,25 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
                          ::Ipopt::IpoptCalculatedQuantities*) override {}
 
  private:
-  Evaluator& eval_;
-  double fd_step_;
+  int dim_;
+  Evaluator* eval_ = nullptr;
+  double fd_step_ = 0.0;
   std::vector<double> start_;
-  double scale_;
-  int stall_iterations_;
-  double stall_tol_;
+  double scale_ = 1.0;
+  int stall_iterations_ = 0;
+  double stall_tol_ = 0.0;
   double best_ = std::numeric_limits<double>::infinity();
   int since_ = 0;
   bool stalled_ = false;
+};
+
+// An Ipopt application and its problem, kept for every later solve of the same dimension:
+// building them (and MUMPS's set-up and tear-down with them) cost more than the solve of a
+// small problem, and a re-solve keeps both.
+struct Solver {
+  ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app;
+  ::Ipopt::SmartPtr<ObjectiveNlp> nlp;
+  bool solved = false;  // ReOptimizeTNLP needs one OptimizeTNLP first
 };
 
 const char* StatusName(::Ipopt::ApplicationReturnStatus s) {
@@ -137,6 +155,9 @@ void Ipopt::Options::Declare(OptionSet& set) {
           "stop, converged, after this many iterations improving the objective by less than stall_tol (0: never)",
           0, 1000000);
   set.Add("stall_tol", &stall_tol, "relative improvement below which an iteration counts as stalled", 0.0, 1.0);
+  set.Add("history", &history,
+          "L-BFGS pairs Ipopt keeps for its Hessian (limited_memory_max_history); each costs a linear solve per iteration",
+          1, 100);
 }
 
 SearchReport Ipopt::Run(const Options& o, Evaluator& eval, uint64_t) {
@@ -156,23 +177,50 @@ SearchReport IpoptFrom(const Ipopt::Options& o, Evaluator& eval, const std::vect
   // threads). Ipopt solves are therefore taken one at a time; everything else runs in parallel.
   static std::mutex ipopt_mutex;
   const std::lock_guard<std::mutex> lock(ipopt_mutex);
-  ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");  // no banner
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetIntegerValue("max_iter", o.max_iterations);
-  app->Options()->SetNumericValue("tol", o.tol);
-  app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
-  ::Ipopt::ApplicationReturnStatus status = app->Initialize();
+  // Never destroyed: MUMPS's Fortran run time may be gone by the time static objects are.
+  static auto* solvers = new std::map<std::pair<int, int>, Solver>;
+  Solver& solver = (*solvers)[{eval.dim(), o.history}];
+  ::Ipopt::ApplicationReturnStatus status = ::Ipopt::Solve_Succeeded;
+  if (::Ipopt::IsNull(solver.app)) {
+    solver.app = IpoptApplicationFactory();
+    ::Ipopt::OptionsList& opt = *solver.app->Options();
+    opt.SetIntegerValue("print_level", 0);
+    opt.SetStringValue("sb", "yes");  // no banner
+    opt.SetStringValue("hessian_approximation", "limited-memory");
+    opt.SetIntegerValue("limited_memory_max_history", o.history);
+    opt.SetStringValue("nlp_scaling_method", "none");  // the objective scales itself
+    // Each Ipopt iteration costs a few MUMPS calls of some 0.1 ms each, whatever the size, and
+    // these options drop calls that a small bound-constrained problem does not need (measured
+    // on the README's constrained-end table): the fixed barrier decrease instead of the
+    // adaptive one's trial solves, no second-order corrections (they serve constraints), and
+    // iterative refinement only when the residual asks for it. Each L-BFGS pair kept costs
+    // another solve per iteration.
+    opt.SetStringValue("mu_strategy", "monotone");
+    opt.SetIntegerValue("max_soc", 0);
+    opt.SetIntegerValue("min_refinement_steps", 0);
+    // No options file: a stray ipopt.opt in the working directory does not change a plan.
+    std::istringstream no_file;
+    status = solver.app->Initialize(no_file);
+    if (status != ::Ipopt::Solve_Succeeded) solver.app = nullptr;
+    solver.nlp = new ObjectiveNlp(eval.dim());
+  }
   bool stalled = false;
   if (status == ::Ipopt::Solve_Succeeded) {
-    ObjectiveNlp* raw = new ObjectiveNlp(eval, o.fd_step, eval.Normalize(start),
-                                         std::isfinite(eval.best_f()) && eval.best_f() > 0.0 ? eval.best_f() : 1.0,
-                                         o.stall_iterations, o.stall_tol);
-    ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = raw;
-    status = app->OptimizeTNLP(nlp);
-    stalled = raw->stalled();
-    if (::Ipopt::IsValid(app->Statistics())) report.iterations = app->Statistics()->IterationCount();
+    solver.app->Options()->SetIntegerValue("max_iter", o.max_iterations);
+    solver.app->Options()->SetNumericValue("tol", o.tol);
+    solver.nlp->Reset(eval, o.fd_step, eval.Normalize(start),
+                      std::isfinite(eval.best_f()) && eval.best_f() > 0.0 ? eval.best_f() : 1.0,
+                      o.stall_iterations, o.stall_tol);
+    const ::Ipopt::SmartPtr<::Ipopt::TNLP> nlp = ::Ipopt::GetRawPtr(solver.nlp);
+    status = solver.solved ? solver.app->ReOptimizeTNLP(nlp) : solver.app->OptimizeTNLP(nlp);
+    // A status from before the algorithm ran (a bad option or problem) leaves nothing to
+    // re-solve: the next solve starts afresh.
+    solver.solved = status > ::Ipopt::Not_Enough_Degrees_Of_Freedom ||
+                    status == ::Ipopt::Invalid_Number_Detected;
+    stalled = solver.nlp->stalled();
+    if (::Ipopt::IsValid(solver.app->Statistics()))
+      report.iterations = solver.app->Statistics()->IterationCount();
+    if (!solver.solved) solver.app = nullptr;
   }
   if (status == ::Ipopt::Maximum_Iterations_Exceeded) {
     report.status = PlanStatus::kEvaluationLimit;

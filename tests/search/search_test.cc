@@ -103,8 +103,12 @@ TEST(SearchMethods, TheExactGradientSavesEvaluations) {
   Evaluator exact(PeriodicBowl(1.0, 2.0, true), SearchBounds::Angles(2));
   EXPECT_FALSE(fd.has_gradient());
   EXPECT_TRUE(exact.has_gradient());
-  Ipopt::Run({}, fd, 1);
-  Ipopt::Run({}, exact, 1);
+  // To Ipopt's own convergence test: the default stall test stops it a little earlier (on this
+  // bowl at 1.4e-9 above the minimum), as it is meant to on the kinked string lengths.
+  Ipopt::Options converge;
+  converge.stall_iterations = 0;
+  Ipopt::Run(converge, fd, 1);
+  Ipopt::Run(converge, exact, 1);
   EXPECT_NEAR(exact.best_f(), 3.0, 1e-9);
   EXPECT_LT(exact.evaluations(), fd.evaluations());
 }
@@ -125,6 +129,48 @@ TEST(SearchMethods, IpoptSolvesFromSeveralThreadsAtOnce) {
     });
   for (auto& t : threads) t.join();
   for (double f : best) EXPECT_NEAR(f, 3.0, 1e-6);
+}
+
+// The stall test counts only iterations without progress: on a smooth bowl Ipopt improves at
+// every iteration until it is close, so it runs past stall_iterations and converges.
+TEST(SearchMethods, IpoptStallTestCountsOnlyIterationsWithoutProgress) {
+  Ipopt::Options o;
+  o.stall_iterations = 3;
+  o.stall_tol = 1e-12;
+  Evaluator e(PeriodicBowl(1.0, 6.2, true), SearchBounds::Angles(2));
+  const SearchReport r = Ipopt::Run(o, e, 1);
+  EXPECT_GT(r.iterations, o.stall_iterations);
+  EXPECT_NEAR(e.best_f(), 3.0, 1e-9);
+}
+
+// Ipopt keeps one application per problem size and re-solves with it: problems of other sizes
+// and with other options in between, and clamped after periodic bounds, each find their own
+// minimum.
+TEST(SearchMethods, IpoptResolvesProblemsOfEverySizeInTurn) {
+  for (int round = 0; round < 3; ++round) {
+    for (int d : {1, 3, 2}) {
+      for (int history : {1, 4}) {
+        Objective f;
+        f.value = [d](const std::vector<double>& x) {
+          double v = 2.0;
+          for (int i = 0; i < d; ++i) v += Bump(x[i], 0.5 + i);
+          return v;
+        };
+        Ipopt::Options o;
+        o.history = history;
+        Evaluator e(f, SearchBounds::Angles(d));
+        Ipopt::Run(o, e, 1);
+        EXPECT_NEAR(e.best_f(), 2.0, 1e-6) << "d " << d << " history " << history;
+        for (int i = 0; i < d; ++i) EXPECT_LT(AngleGap(e.best_x()[i], 0.5 + i), 1e-3) << d;
+      }
+    }
+    Objective bowl;
+    bowl.value = [](const std::vector<double>& x) { return (x[0] - 5.0) * (x[0] - 5.0) + (x[1] + 4.0) * (x[1] + 4.0); };
+    Evaluator clamped(bowl, SearchBounds{{-1.0, -1.0}, {2.0, 2.0}, false});
+    Ipopt::Run({}, clamped, 1);
+    EXPECT_NEAR(clamped.best_x()[0], 2.0, 1e-6);
+    EXPECT_NEAR(clamped.best_x()[1], -1.0, 1e-6);
+  }
 }
 
 TEST(SearchMethods, ClampedBoundsHoldTheMinimumOnTheBound) {

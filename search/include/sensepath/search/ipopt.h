@@ -6,7 +6,11 @@
 // at a local minimum or on a discontinuity; its return status is reported in details. On a kink
 // its tolerance on the gradient is never met and it would run to max_iterations, so the search
 // also ends, converged, when `stall_iterations` iterations in a row improve the objective by
-// less than `stall_tol` of it (details: ipopt_status "Objective_Stalled").
+// less than `stall_tol` of it (details: ipopt_status "Objective_Stalled"). Few iterations pay:
+// on the README's constrained-end table the default stall test (3 iterations under 1e-4) ends
+// Ipopt after some 8 iterations per order, as short on average as 100 iterations were.
+// One Ipopt application per problem size and `history` is built once in a process and
+// re-solves every later problem (ReOptimizeTNLP): building it cost more than a small solve.
 
 #include <string>
 
@@ -21,8 +25,9 @@ struct Ipopt {
     int max_iterations = 100;
     double tol = 1e-8;
     double start_step_deg = 30.0;  ///< coarse grid giving the start point
-    int stall_iterations = 20;     ///< 0: never stop on a stalled objective
-    double stall_tol = 1e-10;      ///< relative
+    int stall_iterations = 3;      ///< 0: never stop on a stalled objective
+    double stall_tol = 1e-4;       ///< relative
+    int history = 1;               ///< L-BFGS pairs (Ipopt's limited_memory_max_history)
 
     void Declare(OptionSet& set);
     bool IsValid(std::string* error) const { return true; }

@@ -180,6 +180,8 @@ void PlannerTable(int count, const std::string& only) {
   // A gradient algorithm with the exact gradient of the string length, multi-started from the
   // coarse grid as Ipopt is.
   rows.push_back({"dubins-nlopt", {{"algorithm", "LD_SLSQP"}}});
+  // The same over the linkage, with the exact gradient of the linkage string length.
+  rows.push_back({"linkage-nlopt", {{"algorithm", "LD_SLSQP"}}});
   for (const auto& [name, opts] : rows) {
     // --table_planners=a,b keeps those rows (dubins-global, the reference, always).
     if (!only.empty() && name != "dubins-global" && ("," + only + ",").find("," + name + ",") == std::string::npos)

@@ -113,9 +113,10 @@ class ObjectiveNlp : public ::Ipopt::TNLP {
   bool stalled_ = false;
 };
 
-// An Ipopt application and its problem, kept for every later solve of the same dimension:
-// building them (and MUMPS's set-up and tear-down with them) cost more than the solve of a
-// small problem, and a re-solve keeps both.
+// An Ipopt application and its problem, kept for every later solve of the same dimension and
+// L-BFGS history: building them (and MUMPS's set-up and tear-down with them) cost more than the
+// solve of a small problem, and a re-solve keeps both. A re-solve starts afresh from its own
+// start point (tested: the same problem gives the same points whatever came before).
 struct Solver {
   ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app;
   ::Ipopt::SmartPtr<ObjectiveNlp> nlp;

@@ -173,6 +173,21 @@ TEST(SearchMethods, IpoptResolvesProblemsOfEverySizeInTurn) {
   }
 }
 
+// A re-solve starts afresh: the same problem gives the same points, to the last bit, whatever
+// was solved in between (plans do not depend on what the process planned before).
+TEST(SearchMethods, IpoptResolveDoesNotDependOnEarlierSolves) {
+  auto solve = [](double c0, double c1, std::vector<std::vector<double>>* trace) {
+    Evaluator e(PeriodicBowl(c0, c1, true), SearchBounds::Angles(2), 0, nullptr, trace);
+    Ipopt::Run({}, e, 1);
+    return e.best_f();
+  };
+  std::vector<std::vector<double>> first, again, other;
+  const double f = solve(1.0, 6.2, &first);
+  solve(4.0, 0.3, &other);
+  EXPECT_EQ(solve(1.0, 6.2, &again), f);
+  EXPECT_EQ(again, first);
+}
+
 TEST(SearchMethods, ClampedBoundsHoldTheMinimumOnTheBound) {
   // f decreases towards x = 2 and y = -1 beyond the box [-1, 2]^2 (not periodic): the best
   // point is the corner (2, -1).

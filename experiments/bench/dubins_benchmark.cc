@@ -182,6 +182,8 @@ void PlannerTable(int count, const std::string& only) {
   rows.push_back({"dubins-nlopt", {{"algorithm", "LD_SLSQP"}}});
   // The same over the linkage, with the exact gradient of the linkage string length.
   rows.push_back({"linkage-nlopt", {{"algorithm", "LD_SLSQP"}}});
+  // Ipopt without the stall test: to its own convergence test or max_iterations per order.
+  rows.push_back({"dubins-ipopt", {{"stall_iterations", "0"}}});
   for (const auto& [name, opts] : rows) {
     // --table_planners=a,b keeps those rows (dubins-global, the reference, always).
     if (!only.empty() && name != "dubins-global" && ("," + only + ",").find("," + name + ",") == std::string::npos)

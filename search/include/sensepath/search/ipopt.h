@@ -6,9 +6,10 @@
 // at a local minimum or on a discontinuity; its return status is reported in details. On a kink
 // its tolerance on the gradient is never met and it would run to max_iterations, so the search
 // also ends, converged, when `stall_iterations` iterations in a row improve the objective by
-// less than `stall_tol` of it (details: ipopt_status "Objective_Stalled"). Few iterations pay:
+// less than `stall_tol` of it (details: ipopt_status "Objective_Stalled"). Few iterations suffice:
 // on the README's constrained-end table the default stall test (3 iterations under 1e-4) ends
-// Ipopt after some 8 iterations per order, as short on average as 100 iterations were.
+// Ipopt after some 8 iterations per order, in a tenth of the time of running to Ipopt's own test
+// or 100 iterations, for strings 0.6 % longer.
 // One Ipopt application per problem size and `history` is built once in a process and
 // re-solves every later problem (ReOptimizeTNLP): building it cost more than a small solve.
 

@@ -19,6 +19,7 @@ struct Geometry {
   bool lengthened = false;
 };
 
+// A value and its derivatives in (start x, start y, start heading, phi1, offset).
 using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
 
 double Value(double v) { return v; }

@@ -81,9 +81,10 @@ TEST(SearchMethods, EachFindsTheKnownMinimumWithAndWithoutAGradient) {
       EXPECT_LT(AngleGap(e.best_x()[1], c1), tol) << name << " gradient " << gradient;
       EXPECT_NEAR(e.best_f(), 3.0, name == "grid" ? 1e-4 : 1e-6) << name << " gradient " << gradient;
       // DIRECT (nlopt's default) has no convergence test: it always ends at its budget.
-      if (name != "nlopt")
+      if (name != "nlopt") {
         EXPECT_NE(r.status, PlanStatus::kEvaluationLimit)
             << name << " gradient " << gradient << ": " << r.message;
+      }
     }
 }
 

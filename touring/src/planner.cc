@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -67,27 +68,26 @@ void AddProbes(const Problem& problem, const Pose& from, int count, const std::v
   }
 }
 
-// The seed of an open path: where the path of the exact tree search (at the run's step) first
-// holds each target 1e-6 turning radii inside its sensing set (a negative slack of sensing), so
-// that rounding in the Dubins leg that ends there, and the scenario's own sensing slack in its
-// own unit, cannot leave the target unsensed. Poses on the path itself keep the legs between
-// them no longer than the path: moving them onto the set's boundary instead, sideways, makes a
-// leg between two nearby poses a loop. Empty when the tree search serves no such path in its
-// time, or when its path only grazes a target.
-std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
-  if (!(time_s > 0.0)) return {};
-  // A step table 4x coarser than optimal's own (cells of 0.04 Rt) builds in a few tens of
-  // milliseconds, which a time limit cannot interrupt; its heuristic is weaker but still a
-  // lower bound, so the search is as exact and, on these few targets, still fast.
-  discrete::OptimalOptions coarse;
-  coarse.table_cell = 0.04;
-  const discrete::OptimalPlanner tree("optimal", coarse);
-  PlanOptions seed = options;
-  seed.time_limit_s = time_s;
-  seed.record_trace = false;
-  const PlanResult r = tree.Plan(problem.scenario(), seed);
-  if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) return {};
-  const std::vector<std::optional<double>> inside = Sense(problem.scenario(), r.path, -1e-6 * problem.rho());
+// Pass and Polish take a change only when it gains more than this (relative): lengths that
+// differ in their last bits (the same problem mirrored, say) must not lead them apart.
+constexpr double kTie = 1e-12;
+
+// How deep inside its set a target sensed in passing must be while Pass and Polish search:
+// nine tenths of the boundary samples' depth, so that a route through them is admissible; the
+// path found gives its sensing configurations at eight tenths (VisitsOnPath). Below that the
+// closed-form instants of core/sense.cc, admitted to 1e-7 in the planning unit, are not to be
+// trusted, so what these refinements return is checked in the scenario's own unit too (Flies).
+double SearchDepth(const Problem& problem) { return 0.9 * problem.depth(); }
+double VisitDepth(const Problem& problem) { return 0.8 * problem.depth(); }
+
+// The sensing configurations of a path, in the order it senses the targets: where it first
+// holds each target `depth` inside its sensing set (a negative slack of sensing), so that
+// rounding in the Dubins leg that ends there, and the scenario's own sensing slack in its own
+// unit, cannot leave the target unsensed. Poses on the path itself keep the legs between them
+// no longer than the path: moving them onto the set's boundary instead, sideways, makes a leg
+// between two nearby poses a loop. Empty when the path misses a target or only grazes it.
+std::vector<Sample> VisitsOnPath(const Problem& problem, const Path& path, double depth) {
+  const std::vector<std::optional<double>> inside = Sense(problem.scenario(), path, -depth);
   std::vector<int> order;
   for (int i = 0; i < problem.size(); ++i) {
     if (!inside[i] && !problem.start_senses(i)) return {};
@@ -101,10 +101,28 @@ std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options,
       samples.push_back({i, problem.start().heading, 0.0, true, problem.start()});
       continue;
     }
-    const Pose q = r.path.PoseAt(*inside[i]);
+    const Pose q = path.PoseAt(*inside[i]);
     samples.push_back({i, q.heading, problem.BoundaryParameter(i, q), false, q});
   }
   return samples;
+}
+
+// The seed of an open path: the sensing configurations (VisitsOnPath) of the exact tree
+// search's path at the run's step. Empty when the tree search serves no path in its time.
+std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
+  if (!(time_s > 0.0)) return {};
+  // A step table 4x coarser than optimal's own (cells of 0.04 Rt) builds in a few tens of
+  // milliseconds, which a time limit cannot interrupt; its heuristic is weaker but still a
+  // lower bound, so the search is as exact and, on these few targets, still fast.
+  discrete::OptimalOptions coarse;
+  coarse.table_cell = 0.04;
+  const discrete::OptimalPlanner tree("optimal", coarse);
+  PlanOptions seed = options;
+  seed.time_limit_s = time_s;
+  seed.record_trace = false;
+  const PlanResult r = tree.Plan(problem.scenario(), seed);
+  if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) return {};
+  return VisitsOnPath(problem, r.path, 1e-6 * problem.rho());
 }
 
 // Nearest-neighbour order over the target positions, from the start (or target 0).
@@ -187,6 +205,249 @@ Path FlyRoute(const Problem& problem, const std::vector<Sample>& visits) {
   return path;
 }
 
+
+// The length of the Dubins leg from a to b, or infinity when it does not sense every target
+// of `passing` on the way (SearchDepth deep).
+double PassingLeg(const Problem& problem, const Pose& a, const Pose& b, const std::vector<int>& passing) {
+  const dubins::DubinsPath d = dubins::DubinsShortest(a, b, problem.rho());
+  if (passing.empty()) return d.length();
+  const Path leg = d.ToPath(a);
+  for (int i : passing) {
+    Pose q = a;
+    bool sensed = false;
+    for (const Segment& seg : leg.segments()) {
+      if (FirstSensing(q, seg.kind, seg.length, problem.rho(), problem.scenario(), i, -SearchDepth(problem))) {
+        sensed = true;
+        break;
+      }
+      q = Advance(q, seg.kind, seg.length, problem.rho());
+    }
+    if (!sensed) return std::numeric_limits<double>::infinity();
+  }
+  return d.length();
+}
+
+// Whether the route through `visits`, flown in the scenario's own unit, senses every target.
+using Flies = std::function<bool(const std::vector<Sample>&)>;
+
+// Takes a path's sensing configurations (VisitsOnPath, VisitDepth deep) as the route when the
+// chain of Dubins paths through them is shorter than `out`'s and flies: it is no longer than
+// the path, as each Dubins leg is no longer than the piece of the path it replaces.
+void TakePath(const Problem& problem, const Path& path, const Flies& flies, Refined& out, Budget& budget) {
+  const std::vector<Sample> on_path = VisitsOnPath(problem, path, VisitDepth(problem));
+  if (on_path.empty()) return;
+  const double length = FlyRoute(problem, on_path).length();
+  if (length < out.length && flies(on_path)) {
+    out.visits = on_path;
+    out.length = length;
+    budget.MarkBest();
+  }
+}
+
+// Refinement of the targets sensed in passing (open paths and closed tours with a start). The
+// shortest paths often sense a target on a leg between two others, and then the chain through
+// its boundary configuration is a kink that Refine's grid cannot leave: moving that visit alone
+// bends the legs on both sides. So a visit is dropped wherever the chain through the others
+// still senses every target (no longer, by the triangle inequality of Dubins distances), and
+// the remaining anchors are resampled as in Refine, a leg into an anchor (or the leg home)
+// admissible only while it still senses the targets first sensed on it. The result is the
+// sensing configurations of the path through the anchors (VisitsOnPath), a route of all n
+// visits again, whose chain flies the same path.
+Refined Pass(const Problem& problem, const std::vector<Sample>& visits, double length, double step_psi,
+             double step_u, double min_step, double keep, const Flies& flies, Budget& budget) {
+  Refined out{visits, length};
+  std::vector<Sample> anchors;
+  for (const Sample& v : visits)
+    if (!v.at_start) anchors.push_back(v);
+  // From the last visit down: dropping the end of an open path shortens it most.
+  double current = FlyRoute(problem, anchors).length();
+  bool dropped = false;
+  for (size_t k = anchors.size(); k-- > 0;) {
+    std::vector<Sample> fewer = anchors;
+    fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(k));
+    const Path path = FlyRoute(problem, fewer);
+    if (path.length() <= current * (1.0 + kTie) && !VisitsOnPath(problem, path, 0.0).empty()) {
+      anchors = std::move(fewer);
+      current = path.length();
+      dropped = true;
+    }
+  }
+  if (!dropped) return out;
+  // The targets each leg senses first: legs[k] ends at anchors[k], legs[m] is the way home.
+  const int m = static_cast<int>(anchors.size());
+  const bool closed = problem.ends() == Ends::kClosed;
+  std::vector<bool> assigned(problem.size(), false);
+  for (const Sample& a : anchors) assigned[a.target] = true;
+  for (int i = 0; i < problem.size(); ++i) assigned[i] = assigned[i] || problem.start_senses(i);
+  std::vector<std::vector<int>> legs(m + 1);
+  auto from = [&](int k) { return k == 0 ? problem.start() : anchors[k - 1].pose; };
+  for (int k = 0; k <= m; ++k) {
+    if (k == m && !closed) break;
+    const Pose to = k == m ? problem.start() : anchors[k].pose;
+    for (int i = 0; i < problem.size(); ++i)
+      if (!assigned[i] && std::isfinite(PassingLeg(problem, from(k), to, {i}))) {
+        legs[k].push_back(i);
+        assigned[i] = true;
+      }
+  }
+  if (std::find(assigned.begin(), assigned.end(), false) != assigned.end()) return out;
+
+  while (step_psi >= min_step && m > 0) {
+    if (budget.TimeUpNow()) {
+      out.time_up = true;
+      break;
+    }
+    ++out.steps;
+    // A layered shortest path over a 3 x 3 grid around every anchor, the incumbent first.
+    std::vector<std::vector<Sample>> grid(m);
+    for (int k = 0; k < m; ++k) {
+      const Sample& v = anchors[k];
+      grid[k].push_back(v);
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b) {
+          if (a == 0 && b == 0) continue;
+          const double psi = v.heading + a * step_psi, u = v.u + b * step_u;
+          grid[k].push_back({v.target, psi, u, false, problem.Configuration(v.target, psi, u)});
+        }
+    }
+    std::vector<std::vector<double>> cost(m);
+    std::vector<std::vector<int>> parent(m);
+    for (int k = 0; k < m; ++k) {
+      cost[k].assign(grid[k].size(), std::numeric_limits<double>::infinity());
+      parent[k].assign(grid[k].size(), -1);
+      for (size_t c = 0; c < grid[k].size(); ++c) {
+        if (k == 0) {
+          cost[0][c] = PassingLeg(problem, problem.start(), grid[0][c].pose, legs[0]);
+          continue;
+        }
+        for (size_t p = 0; p < grid[k - 1].size(); ++p) {
+          if (!std::isfinite(cost[k - 1][p])) continue;
+          const double total = cost[k - 1][p] + PassingLeg(problem, grid[k - 1][p].pose, grid[k][c].pose, legs[k]);
+          if (total < cost[k][c]) cost[k][c] = total, parent[k][c] = static_cast<int>(p);
+        }
+      }
+    }
+    int last = -1;
+    double total = std::numeric_limits<double>::infinity();
+    for (size_t c = 0; c < grid[m - 1].size(); ++c) {
+      const double home = closed ? PassingLeg(problem, grid[m - 1][c].pose, problem.start(), legs[m]) : 0.0;
+      if (cost[m - 1][c] + home < total) total = cost[m - 1][c] + home, last = static_cast<int>(c);
+    }
+    const double gain = current - total;
+    if (gain > kTie * current) {
+      for (int k = m - 1, c = last; k >= 0; c = parent[k][c], --k) anchors[k] = grid[k][c];
+      current = total;
+    }
+    if (gain <= keep * current) {
+      step_psi /= 2.0;
+      step_u /= 2.0;
+    }
+  }
+  TakePath(problem, FlyRoute(problem, anchors), flies, out, budget);
+  return out;
+}
+
+// Open paths: the path through the visits as turns and straights (same-kind neighbours merged),
+// every length but the last searched by a pattern search, the path ending where it first senses
+// every target (its last segment flown on as far as that takes: a full circle, or the
+// scenario's reach). Moves: each length, and each length with its next or next but one, up or
+// down by the step, so that the search follows a ridge where two targets' first sensing bind
+// together or where a turn's length trades against a straight's. Unlike the visits' grids this
+// changes the sensing order freely and keeps targets sensed in passing on any leg.
+Refined Polish(const Problem& problem, const std::vector<Sample>& visits, double length, double min_step,
+               double keep, const Flies& flies, Budget& budget) {
+  Refined out{visits, length};
+  std::vector<Segment> segments;
+  const Path flown = FlyRoute(problem, visits);
+  for (const Segment& s : flown.segments()) {
+    if (!segments.empty() && segments.back().kind == s.kind) segments.back().length += s.length;
+    else segments.push_back(s);
+  }
+  const int variables = static_cast<int>(segments.size()) - 1;
+  if (variables < 1) return out;
+  const double rho = problem.rho(), depth = SearchDepth(problem);
+  const double reach = 4.0 * LengthScale(problem.scenario());
+  // Flying the segments: the pose and arc length where each begins, the targets sensed so far
+  // and when the last of them was. `states[k]` is the state before segment k of the incumbent,
+  // so a move from segment i on flies only the rest; a trial stops once it is no shorter.
+  struct State {
+    Pose q;
+    double s0 = 0.0, last = 0.0;
+    int left = 0;
+    std::vector<bool> sensed;
+  };
+  auto fly = [&](State& at, const Segment& segment, bool final) {
+    const double len = !final ? segment.length : segment.kind == SegmentKind::kStraight ? reach : kTwoPi * rho;
+    for (int i = 0; i < problem.size() && at.left > 0; ++i) {
+      if (at.sensed[i]) continue;
+      if (const auto s = FirstSensing(at.q, segment.kind, len, rho, problem.scenario(), i, -depth)) {
+        at.sensed[i] = true;
+        --at.left;
+        at.last = std::max(at.last, at.s0 + *s);
+      }
+    }
+    at.q = Advance(at.q, segment.kind, len, rho);
+    at.s0 += len;
+  };
+  State start;
+  start.q = problem.start();
+  for (int i = 0; i < problem.size(); ++i) {
+    start.sensed.push_back(problem.start_senses(i));
+    start.left += !problem.start_senses(i);
+  }
+  std::vector<State> states;
+  // Where the path of the incumbent's lengths first senses every target (infinity if never).
+  auto incumbent = [&] {
+    states.assign(1, start);
+    State at = start;
+    for (size_t k = 0; k < segments.size(); ++k) {
+      if (at.left > 0) fly(at, segments[k], k + 1 == segments.size());
+      states.push_back(at);
+    }
+    return at.left == 0 ? at.last : std::numeric_limits<double>::infinity();
+  };
+  double best = incumbent();
+  if (!std::isfinite(best)) return out;
+  std::vector<Segment> trial;
+  for (double step = 0.1 * rho; step >= min_step * rho;) {
+    if (budget.TimeUpNow()) {
+      out.time_up = true;
+      break;
+    }
+    ++out.steps;
+    const double before = best;
+    for (int i = 0; i < variables; ++i) {
+      if (states[i].left == 0) break;  // sensed all before segment i: the rest does not count
+      for (int j = i; j <= std::min(i + 2, variables - 1); ++j)
+        for (int a : {-1, 1})
+          for (int b : {-1, 1}) {
+            if (j == i && b > 0) continue;
+            trial = segments;
+            trial[i].length += a * step;
+            if (j != i) trial[j].length += b * step;
+            if (trial[i].length < 0.0 || trial[j].length < 0.0) continue;
+            State at = states[i];
+            for (size_t k = i; k < trial.size() && at.left > 0 && at.last < best * (1.0 - kTie); ++k)
+              fly(at, trial[k], k + 1 == trial.size());
+            if (at.left == 0 && at.last < best * (1.0 - kTie)) {
+              segments = trial;
+              best = incumbent();
+            }
+          }
+    }
+    if (before - best <= keep * best) step /= 2.0;
+  }
+  Path path(problem.start(), rho);
+  for (const Segment& s : segments) {
+    const double left = best - path.length();
+    if (left <= 0.0) break;
+    path.Append(s.kind, std::min(s.length, left));
+  }
+  if (path.length() < best) path.Append(segments.back().kind, best - path.length());
+  TakePath(problem, path, flies, out, budget);
+  return out;
+}
+
 }  // namespace
 
 PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
@@ -194,6 +455,10 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   // Planned in turning radii about the start (core/unit_frame.h): the same problem in any unit.
   const UnitFrame frame(scenario);
   const Problem problem = Problem::FromScenario(frame.ToUnit(scenario), options_.inset);
+  const Flies flies = [&](const std::vector<Sample>& visits) {
+    const std::vector<std::optional<double>> first = Sense(scenario, frame.FromUnit(FlyRoute(problem, visits)), 0.0);
+    return std::all_of(first.begin(), first.end(), [](const std::optional<double>& s) { return s.has_value(); });
+  };
   const int n = problem.size();
   PlanResult result;
   result.path = Path(scenario.start, scenario.vehicle.turn_radius);
@@ -252,9 +517,38 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   std::vector<Sample> visits;
   for (int s : best.samples) visits.push_back(graph.sample(s));
   double length = best.length;
+  // The last route of a round known to fly in the scenario's own unit (Flies), in case a later
+  // one through configurations that Pass or Polish left shallow does not.
+  std::vector<Sample> flown = visits;
 
   LnsReport lns;
   int64_t refinement_steps = 0;
+  // The local refinements of a route with its order given (Refine), of the targets it senses
+  // in passing (Pass) and of an open path's turns and straights (Polish), over and over while
+  // they gain: each starts where another stalls, at the grid spacing of the base samples.
+  auto refine = [&](const std::vector<Sample>& from, double from_length) {
+    Refined out{from, from_length};
+    for (double before = from_length;; before = out.length) {
+      Refined r = Refine(problem, out.visits, out.length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
+                         options_.min_step_rad, options_.tolerance, budget);
+      if (problem.ends() != Ends::kFreeStart && !r.time_up) {
+        Refined passed = Pass(problem, r.visits, r.length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
+                              options_.min_step_rad, options_.tolerance, flies, budget);
+        passed.steps += r.steps;
+        r = std::move(passed);
+      }
+      if (problem.ends() == Ends::kOpen && !r.time_up) {
+        Refined polished = Polish(problem, r.visits, r.length, options_.min_step_rad, options_.tolerance, flies, budget);
+        polished.steps += r.steps;
+        r = std::move(polished);
+      }
+      refinement_steps += r.steps;
+      out.visits = std::move(r.visits);
+      out.length = r.length;
+      out.time_up = r.time_up;
+      if (out.time_up || before - out.length <= options_.tolerance * out.length) return out;
+    }
+  };
   int rounds = 0;
   bool converged = false, memory_up = false;
   while (rounds < options_.max_rounds && !time_up && !converged) {
@@ -271,17 +565,11 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       budget.MarkBest();
     }
     if (time_up) break;
-    // The grid spacing of the base samples is where resampling starts.
-    Refined refined = Refine(problem, visits, length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
-                             options_.min_step_rad, options_.tolerance, budget);
-    refinement_steps += refined.steps;
+    Refined refined = refine(visits, length);
     // The first round refines the tree's route too: the refinement is a local search, and the
     // two often lie in different basins.
     if (rounds == 1 && !seed.empty() && !refined.time_up) {
-      std::vector<Sample> from_seed(seed.begin(), seed.end());
-      Refined other = Refine(problem, from_seed, seed_length, kTwoPi / headings / 2.0, 1.0 / positions / 2.0,
-                             options_.min_step_rad, options_.tolerance, budget);
-      refinement_steps += other.steps;
+      Refined other = refine(seed, seed_length);
       const bool other_time_up = other.time_up;
       if (other.length < refined.length) refined = std::move(other);
       refined.time_up = refined.time_up || other_time_up;
@@ -289,6 +577,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     time_up = refined.time_up;
     visits = refined.visits;
     length = refined.length;
+    if (flies(visits)) flown = visits;
     converged = before - length <= options_.tolerance * length;
     if (time_up || converged) break;
     // The refined visits join the samples, so the next search sees the route exactly and may
@@ -316,6 +605,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     best.length = graph.Length(best.samples);
   }
 
+  if (!flies(visits)) visits = flown;
   result.path = frame.FromUnit(FlyRoute(problem, visits));
   result.status = time_up     ? PlanStatus::kTimeLimit
                   : memory_up ? PlanStatus::kMemoryLimit

@@ -37,6 +37,14 @@ Problem Problem::FromScenario(const Scenario& scenario, double inset) {
     for (double& c : p.cumulative_) c /= perimeter;
     p.centroid_ /= static_cast<double>(p.polygon_.size());
   }
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < p.polygon_.size(); ++k) {
+    const Eigen::Vector2d a = p.polygon_[k], e = p.polygon_[(k + 1) % p.polygon_.size()] - a;
+    least = std::min(least, std::abs(e.x() * (p.centroid_.y() - a.y()) - e.y() * (p.centroid_.x() - a.x())) / e.norm());
+  }
+  for (double r : p.radius_)
+    if (r > 0.0) least = std::min(least, r);
+  p.depth_ = std::isfinite(least) ? inset * least : 0.0;
   for (int i = 0; i < p.size(); ++i)
     p.start_senses_.push_back(p.ends_ != Ends::kFreeStart && SensedAt(scenario, i, scenario.start, 0.0));
   return p;

@@ -40,6 +40,9 @@ class Problem {
   double reference_heading() const { return reference_; }
   /// True when target i's set does not depend on the heading (a disk).
   bool is_disk(int i) const { return radius_[i] > 0.0; }
+  /// How deep inside its set every boundary configuration lies at least: the inset times the
+  /// least disk radius or distance of a footprint edge from the footprint's centroid.
+  double depth() const { return depth_; }
   /// True when the start pose already senses target i (open paths and closed tours with a start).
   bool start_senses(int i) const { return start_senses_[i]; }
 
@@ -69,6 +72,7 @@ class Problem {
   Pose start_;
   double rho_ = 1.0;
   double inset_ = 0.0;
+  double depth_ = 0.0;
   double reference_ = 0.0;
   std::vector<Eigen::Vector2d> targets_;
   std::vector<double> radius_;                  // disk radius, 0 for the footprint

@@ -72,6 +72,27 @@ TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {
   EXPECT_LT(sum_touring, sum_optimal * 0.97);
 }
 
+// Scenarios 0 and 43 of the thesis set of seed 1, where the shortest path senses targets in
+// passing on one long turn: a chain through boundary configurations alone stays in another
+// basin, 3 % and 1.4 % above the exact tree search at 150 ft. The tree's proven optimum is a
+// flyable sensing path, so the continuum is never longer.
+TEST(Touring, NeverLongerThanTheExactTreeSearchAt150FeetWhereTargetsAreSensedInPassing) {
+  const auto registry = Registry();
+  const auto touring = registry.Create("touring");
+  const auto optimal = registry.Create("optimal", {{"sensing", "along"}});
+  PlanOptions tree;
+  tree.step_rad = 150.0 / 1700.0;
+  const std::vector<Scenario> set = testing::ThesisScenarios(3, 44, 1);
+  for (int k : {0, 43}) {
+    const Scenario& s = set[k];
+    const PlanResult r = touring->Plan(s);
+    ExpectValid(s, r);
+    const PlanResult o = optimal->Plan(s, tree);
+    ASSERT_EQ(o.status, PlanStatus::kOk) << s.id;
+    EXPECT_LE(r.length, o.length * (1.0 + 1e-9)) << s.id;
+  }
+}
+
 Scenario Transformed(Scenario s, double scale, double angle, Eigen::Vector2d shift) {
   const Eigen::Rotation2Dd rot(angle);
   auto map = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return scale * (rot * p) + shift; };

@@ -546,7 +546,10 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       out.visits = std::move(r.visits);
       out.length = r.length;
       out.time_up = r.time_up;
-      if (out.time_up || before - out.length <= options_.tolerance * out.length) return out;
+      // Only Pass and Polish leave Refine new room, so a free-start tour, which takes neither,
+      // is refined once.
+      if (out.time_up || problem.ends() == Ends::kFreeStart || before - out.length <= options_.tolerance * out.length)
+        return out;
     }
   };
   int rounds = 0;

@@ -6,7 +6,16 @@
 // search). The best route is then refined with its order fixed: around every visit a 3 x 3
 // grid of headings and boundary positions is resampled, the best choice over all visits at
 // once is a layered shortest path, and the grid shrinks by half whenever it brings nothing,
-// down to `min_step_rad`. The refined visits join the samples, with the configurations at which
+// down to `min_step_rad`. Two more local refinements follow, for the targets a shortest path
+// senses in passing on a leg between two others, where the chain through boundary
+// configurations is a kink the grid cannot leave. Pass (open paths and closed tours with a
+// start) drops every visit that the Dubins leg through its neighbours senses anyway and
+// resamples the rest as above, a leg admissible only while it still senses the targets first
+// sensed on it. Polish (open paths) takes the route's path as turns and straights and searches
+// their lengths (each alone and with its next or next but one), the path ending where it first
+// senses every target, so that the sensing order and the legs' shapes change freely. Each gives
+// back the sensing configurations of its path, whose chain of Dubins paths is no longer; the
+// three repeat while they gain. The refined visits join the samples, with the configurations at which
 // a turn or a turn and a straight leaving each visit first senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the

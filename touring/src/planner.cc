@@ -111,11 +111,12 @@ std::vector<Sample> VisitsOnPath(const Problem& problem, const Path& path, doubl
 // search's path at the run's step. Empty when the tree search serves no path in its time.
 std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
   if (!(time_s > 0.0)) return {};
-  // A step table 4x coarser than optimal's own (cells of 0.04 Rt) builds in a few tens of
-  // milliseconds, which a time limit cannot interrupt; its heuristic is weaker but still a
-  // lower bound, so the search is as exact and, on these few targets, still fast.
+  // A step table 2x coarser than optimal's own (cells of 0.02 Rt) builds in under 0.1 s, which
+  // a time limit cannot interrupt; its heuristic is weaker but still a lower bound, so the
+  // search is as exact. Cells of 0.04 Rt build in 15 ms, but their weaker heuristic made the
+  // search 1.5x slower on 100 thesis scenarios of 8 targets, and 2.2x on the slowest.
   discrete::OptimalOptions coarse;
-  coarse.table_cell = 0.04;
+  coarse.table_cell = 0.02;
   const discrete::OptimalPlanner tree("optimal", coarse);
   PlanOptions seed = options;
   seed.time_limit_s = time_s;

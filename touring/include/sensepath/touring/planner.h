@@ -64,8 +64,10 @@ struct TouringOptions {
   /// Seed open paths with the first sensing configurations of the exact tree search's path.
   bool tree_seed = true;
   /// Most wall time the seed's tree search may take (s), and at most a quarter of the time
-  /// limit; it stops with its best path so far.
-  double tree_seed_time_s = 0.5;
+  /// limit; it stops with its best path so far. On 8 thesis targets at 400 ft it needs more
+  /// than 0.5 s on 4 scenarios in 100 (more than 1.5 s on 2), and without the seed touring took
+  /// another order on one of them, 11 % longer than the tree.
+  double tree_seed_time_s = 1.5;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -360,7 +360,10 @@ Refined Polish(const Problem& problem, const std::vector<Sample>& visits, double
   Refined out{visits, length};
   std::vector<Segment> segments;
   const Path flown = FlyRoute(problem, visits);
+  // Slivers (a Dubins word's middle segment of a few ulps, which the same problem mirrored may
+  // not have) are left out, so that the same path gives the same lengths to search.
   for (const Segment& s : flown.segments()) {
+    if (s.length < 1e-9 * problem.rho()) continue;
     if (!segments.empty() && segments.back().kind == s.kind) segments.back().length += s.length;
     else segments.push_back(s);
   }

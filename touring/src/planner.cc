@@ -1,6 +1,7 @@
 #include "sensepath/touring/planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -108,22 +109,40 @@ std::vector<Sample> VisitsOnPath(const Problem& problem, const Path& path, doubl
 }
 
 // The seed of an open path: the sensing configurations (VisitsOnPath) of the exact tree
-// search's path at the run's step. Empty when the tree search serves no path in its time.
+// search's path at the run's step, sensing at the nodes and then, in the time left, along the
+// steps (shorter, but on a few scenarios several times slower); the route of the two whose
+// chain of Dubins paths is shorter. Empty when neither search serves a path in its time.
 std::vector<Sample> TreeSeed(const Problem& problem, const PlanOptions& options, double time_s) {
-  if (!(time_s > 0.0)) return {};
-  // A step table 2x coarser than optimal's own (cells of 0.02 Rt) builds in under 0.1 s, which
-  // a time limit cannot interrupt; its heuristic is weaker but still a lower bound, so the
-  // search is as exact. Cells of 0.04 Rt build in 15 ms, but their weaker heuristic made the
-  // search 1.5x slower on 100 thesis scenarios of 8 targets, and 2.2x on the slowest.
-  discrete::OptimalOptions coarse;
-  coarse.table_cell = 0.02;
-  const discrete::OptimalPlanner tree("optimal", coarse);
-  PlanOptions seed = options;
-  seed.time_limit_s = time_s;
-  seed.record_trace = false;
-  const PlanResult r = tree.Plan(problem.scenario(), seed);
-  if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) return {};
-  return VisitsOnPath(problem, r.path, 1e-6 * problem.rho());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Sample> best;
+  double best_length = std::numeric_limits<double>::infinity();
+  for (const char* sensing : {"nodes", "along"}) {
+    const double left = time_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!(left > 0.0)) break;
+    // A step table 2x coarser than optimal's own (cells of 0.02 Rt) builds in under 0.1 s,
+    // which a time limit cannot interrupt; its heuristic is weaker but still a lower bound, so
+    // the search is as exact. Cells of 0.04 Rt build in 15 ms, but their weaker heuristic made
+    // the search 1.5x slower on 100 thesis scenarios of 8 targets, and 2.2x on the slowest.
+    discrete::OptimalOptions coarse;
+    coarse.table_cell = 0.02;
+    coarse.sensing = sensing;
+    const discrete::OptimalPlanner tree("optimal", coarse);
+    PlanOptions seed = options;
+    seed.time_limit_s = left;
+    seed.record_trace = false;
+    const PlanResult r = tree.Plan(problem.scenario(), seed);
+    if (!r.senses_all || r.status == PlanStatus::kInvalidInput || r.status == PlanStatus::kFailed) continue;
+    std::vector<Sample> visits = VisitsOnPath(problem, r.path, 1e-6 * problem.rho());
+    if (visits.empty()) continue;
+    double length = 0.0;
+    Pose at = problem.start();
+    for (const Sample& v : visits) {
+      length += dubins::DubinsShortestLength(at, v.pose, problem.rho());
+      at = v.pose;
+    }
+    if (length < best_length) best = std::move(visits), best_length = length;
+  }
+  return best;
 }
 
 // Nearest-neighbour order over the target positions, from the start (or target 0).

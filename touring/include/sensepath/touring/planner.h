@@ -22,7 +22,7 @@
 // time limit with the best route so far (status time_limit).
 //
 // Open paths first take the exact discrete tree search (discrete/optimal.h, at the run's
-// step) as a seed: where its path first senses each target is a sensing configuration, and the
+// step, sensing at the nodes and then along the steps in the time left, the shorter) as a seed: where its path first senses each target is a sensing configuration, and the
 // Dubins paths joining them in that order are no longer than the tree's path between them, so
 // the route through them, which joins the samples, is no longer than the tree's optimum. This
 // matters most where one leg senses several targets in passing, which the chain of boundary

@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,6 +39,16 @@ int main(int argc, char** argv) {
   double reference_time_s = 60.0, reference_memory_mb = 4000.0;
   for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::printf(
+          "usage: touring_benchmark [--count N] [--first K] [--seed S] [--sets 3:150,3:300,8:400]\n"
+          "         [--opt key=value ...] [--per-scenario 1] [--reference-time-limit S]\n"
+          "         [--reference-memory-mb M]\n"
+          "Runs touring and optimal (sensing along, at F ft) on the same seeded scenarios, one set\n"
+          "T:F at a time, and prints per set the mean lengths, how often touring is longer, both\n"
+          "planners' times and how many of optimal's runs ended at a limit (unproven).\n");
+      return 0;
+    }
     if (i + 1 >= argc) {
       std::cerr << "touring_benchmark: " << flag << " needs a value\n";
       return 2;
@@ -61,8 +72,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto registry = experiments::BuiltinRegistry();
-  const auto touring = registry.Create("touring", ParseKeyValues(opts));
-  const auto optimal = registry.Create("optimal", {{"sensing", "along"}});
+  std::unique_ptr<Planner> touring, optimal;
+  try {
+    touring = registry.Create("touring", ParseKeyValues(opts));
+    optimal = registry.Create("optimal", {{"sensing", "along"}});
+  } catch (const InputError& e) {
+    std::cerr << "touring_benchmark: " << e.what() << "\n";
+    return 2;
+  }
   // Touring's result per (targets, scenario): the same plan serves every step of a target count.
   std::map<std::pair<int, int>, PlanResult> touring_runs;
   auto check = [](const Scenario& s, const PlanResult& r, const char* who, int k) {
@@ -70,11 +87,25 @@ int main(int argc, char** argv) {
     else if (const std::string e = VerifyPlan(s, r); !e.empty())
       std::cerr << "scenario " << k << ": " << who << "'s path fails verify: " << e << "\n";
   };
-  std::vector<std::string> rows;
+  struct Set {
+    std::string name;
+    int targets;
+    double step_ft;
+  };
+  std::vector<Set> parsed;
   std::stringstream list(sets);
   for (std::string set; std::getline(list, set, ',');) {
     const int targets = std::atoi(set.substr(0, set.find(':')).c_str());
-    const double step_ft = std::atof(set.substr(set.find(':') + 1).c_str());
+    const double step_ft = set.find(':') == std::string::npos ? 0.0 : std::atof(set.substr(set.find(':') + 1).c_str());
+    if (targets < 1 || targets > 64 || !(step_ft > 0.0)) {
+      std::cerr << "touring_benchmark: a set is T:F with 1 <= T <= 64 targets and a step of F > 0 ft, not " << set
+                << "\n";
+      return 2;
+    }
+    parsed.push_back({set, targets, step_ft});
+  }
+  std::vector<std::string> rows;
+  for (const auto& [set, targets, step_ft] : parsed) {
     double sum_t = 0, sum_o = 0, time = 0, max_time = 0, time_o = 0, max_time_o = 0;
     int longer = 0, unproven = 0;
     for (int k = first; k < first + count; ++k) {

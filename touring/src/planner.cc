@@ -247,7 +247,8 @@ double PassingLeg(const Problem& problem, const Pose& a, const Pose& b, const st
   return d.length();
 }
 
-// Whether the route through `visits`, flown in the scenario's own unit, senses every target.
+// Whether the route through `visits`, flown in the scenario's own unit, senses every target
+// (and a closed tour returns to its start).
 using Flies = std::function<bool(const std::vector<Sample>&)>;
 
 // Takes a path's sensing configurations (VisitsOnPath, VisitDepth deep) as the route when the
@@ -478,9 +479,13 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   // Planned in turning radii about the start (core/unit_frame.h): the same problem in any unit.
   const UnitFrame frame(scenario);
   const Problem problem = Problem::FromScenario(frame.ToUnit(scenario), options_.inset);
+  // A closed tour must end on its start pose too: legs between configurations on one another's
+  // paths are near-degenerate Dubins words, which may end a little off their goals.
   const Flies flies = [&](const std::vector<Sample>& visits) {
-    const std::vector<std::optional<double>> first = Sense(scenario, frame.FromUnit(FlyRoute(problem, visits)), 0.0);
-    return std::all_of(first.begin(), first.end(), [](const std::optional<double>& s) { return s.has_value(); });
+    const Path path = frame.FromUnit(FlyRoute(problem, visits));
+    const std::vector<std::optional<double>> first = Sense(scenario, path, 0.0);
+    return std::all_of(first.begin(), first.end(), [](const std::optional<double>& s) { return s.has_value(); }) &&
+           (!scenario.closed() || ReturnsToStart(path, LengthScale(scenario)));
   };
   const int n = problem.size();
   PlanResult result;

@@ -6,10 +6,6 @@
 #include <cstdint>
 #include <queue>
 #include <unordered_map>
-#include <random>
-#include <cstdio>
-#include <cstdlib>
-#include "sensepath/dubins/dubins_path.h"
 
 #include "sensepath/core/angle.h"
 #include "sensepath/core/error.h"
@@ -129,49 +125,6 @@ class Relaxation {
   double cap() const { return cap_; }
   /// The target whose sensing set holds a piece.
   int PieceTarget(int piece) const { return sets_[pieces_[piece].set].target; }
-  void Diag(const std::vector<int>& tour) const {
-    std::vector<int> seq;
-    if (start_ >= 0) seq.push_back(start_);
-    for (int p : tour) seq.push_back(p);
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> U(0, 1);
-    auto sample = [&](const Piece& p, bool real) {
-      if (p.set < 0) return Pose{scenario_.start.x, scenario_.start.y, scenario_.start.heading};
-      double h = p.cell.heading_lo + U(rng) * p.cell.heading_width;
-      if (!real) {
-        double r = p.cell.radius * std::sqrt(U(rng)), a = U(rng) * kTwoPi;
-        return Pose{p.cell.center.x() + r * std::cos(a), p.cell.center.y() + r * std::sin(a), h};
-      }
-      const SensingSet& set = sets_[p.set];
-      double u = p.u0 + U(rng) * (p.u1 - p.u0);
-      if (set.disk_radius > 0) {
-        return Pose{set.t.x() + set.disk_radius * std::cos(u), set.t.y() + set.disk_radius * std::sin(u), std::max(p.h0, std::min(p.h1, h))};
-      }
-      const auto& v = scenario_.sensor.vertices();
-      const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
-      Eigen::Vector2d bb = a + u * (b - a);
-      Pose at{0, 0, h};
-      Eigen::Vector2d pos = set.t - at.ToWorld(bb);
-      return Pose{pos.x(), pos.y(), h};
-    };
-    double tw = 0, tb = 0, td = 0, tr = 0;
-    for (size_t k = 1; k < seq.size(); ++k) {
-      const Piece& a = pieces_[seq[k - 1]];
-      const Piece& b = pieces_[seq[k]];
-      EdgeBoundOptions eo; eo.max_splits = 20000; eo.tolerance_rt = 1e-4;
-      double w = weights_[seq[k - 1]][seq[k]]; std::fprintf(stderr, "interval %.1f tight %d parents %d %d\n", IntervalLowerBound(a.cell, b.cell, rho_), (int)tight_[seq[k-1]][seq[k]], a.parent, b.parent);
-      double bb = EdgeLowerBound(a.cell, b.cell, rho_, eo);
-      double md = kInf, mr = kInf;
-      for (int i = 0; i < 20000; ++i) {
-        md = std::min(md, dubins::DubinsShortestLength(sample(a, false), sample(b, false), rho_));
-        mr = std::min(mr, dubins::DubinsShortestLength(sample(a, true), sample(b, true), rho_));
-      }
-      std::fprintf(stderr, "edge %zu: w %.1f bb %.1f disk-sampled %.1f real-sampled %.1f | a: set %d edge %d u[%.3f %.3f] hw %.3f r %.1f  b: set %d edge %d u[%.3f %.3f] hw %.3f r %.1f\n", k, w, bb, md, mr,
-        a.set, a.edge, a.u0, a.u1, a.h1 - a.h0, a.cell.radius, b.set, b.edge, b.u0, b.u1, b.h1 - b.h0, b.cell.radius);
-      tw += w; tb += bb; td += md; tr += mr;
-    }
-    std::fprintf(stderr, "total: w %.1f bb %.1f disk %.1f real %.1f\n", tw, tb, td, tr);
-  }
 
   // Computes the edges of every piece that has none yet.
   void ComputeEdges() {
@@ -697,13 +650,10 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
                             : Clock::time_point::max();
   const auto elapsed = [&t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   Relaxation relax(scenario, options);
-  std::vector<int> last_pieces;
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
     relax.ComputeEdges();
     const auto sol = relax.Solve(deadline, upper_bound);
-    if (!sol.pieces.empty()) last_pieces = sol.pieces;
-    if (std::getenv("SP_DIAG") && out.rounds % 50 == 0) { std::fprintf(stderr, "round %d lower %.1f complete %d n %zu cells %d:", out.rounds, sol.lower, sol.complete, sol.pieces.size(), relax.live_cells()); for (int p: sol.pieces) std::fprintf(stderr, " %d", p); std::fprintf(stderr, "\n"); }
     ++out.rounds;
     // Cells dropped earlier held no tour below the upper bound, a path's length (header).
     const double lower = std::min({sol.lower, relax.cap(), upper_bound});
@@ -742,10 +692,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     }
     relax.Drop(sol.hopeless);
     relax.RaiseFirstBounds(sol.first_lb);
-    // A relaxed optimum through edges still at their interval bound is tightened and solved
-    // again before its cells are split: splitting cells of a tour that tightening lifts above
-    // the relaxed optimum would refine where no short tour lies.
-    if (relax.TightenAlong(sol.pieces)) continue;
+    relax.TightenAlong(sol.pieces);
     bool split = true;
     for (int p : sol.pieces) split = relax.Split(p) && split;
     if (!split) {
@@ -755,7 +702,6 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     }
   }
   out.cells = relax.live_cells();
-  if (std::getenv("SP_DIAG")) relax.Diag(last_pieces);
   return out;
 }
 

@@ -9,14 +9,23 @@
 // down to `min_step_rad`. A target the search leaves to be sensed in passing (a leg between two
 // visits crosses its set) is not resampled: it stays where the leg senses it, a step whose legs
 // miss it puts the two visits around it back, and the flown path goes through the leg rather
-// than to it. The refined visits join the samples, with the configurations at which
+// than to it. Two more local refinements follow, for the targets a shortest path
+// senses in passing on a leg between two others, where the chain through boundary
+// configurations is a kink the grid cannot leave. Pass (open paths and closed tours with a
+// start) drops every visit that the Dubins leg through its neighbours senses anyway and
+// resamples the rest as above, a leg admissible only while it still senses the targets first
+// sensed on it. Polish (open paths) takes the route's path as turns and straights and searches
+// their lengths (each alone and with its next or next but one), the path ending where it first
+// senses every target, so that the sensing order and the legs' shapes change freely. Each gives
+// back the sensing configurations of its path, whose chain of Dubins paths is no longer; the
+// three repeat while they gain. The refined visits join the samples, with the configurations at which
 // a turn or a turn and a straight leaving each visit first senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
 // time limit with the best route so far (status time_limit).
 //
 // Open paths first take the exact discrete tree search (discrete/optimal.h, at the run's
-// step) as a seed: where its path first senses each target is a sensing configuration, and the
+// step, sensing at the nodes and then along the steps in the time left, the shorter) as a seed: where its path first senses each target is a sensing configuration, and the
 // Dubins paths joining them in that order are no longer than the tree's path between them, so
 // the route through them, which joins the samples, is no longer than the tree's optimum. This
 // matters most where one leg senses several targets in passing, which the chain of boundary
@@ -59,8 +68,10 @@ struct TouringOptions {
   /// Seed open paths with the first sensing configurations of the exact tree search's path.
   bool tree_seed = true;
   /// Most wall time the seed's tree search may take (s), and at most a quarter of the time
-  /// limit; it stops with its best path so far.
-  double tree_seed_time_s = 0.5;
+  /// limit; it stops with its best path so far. On 8 thesis targets at 400 ft it needs more
+  /// than 0.5 s on 4 scenarios in 100 (more than 1.5 s on 2), and without the seed touring took
+  /// another order on one of them, 11 % longer than the tree.
+  double tree_seed_time_s = 1.5;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -122,6 +122,8 @@ TEST_P(PlannerProperties, RefusesOrVerifiesWithinItsTimeLimit) {
   const int count = EnvCount("SENSEPATH_PROPERTY_SCENARIOS", 12);
   PlanOptions options;
   options.time_limit_s = 0.5;
+  double longest = 0.0;  // the longest wall of a plan, printed: how close the limit was
+  std::string longest_what;
   for (int i = 0; i < count; ++i) {
     std::string kind;
     const Scenario s = PropertyScenario(i, &kind);
@@ -130,6 +132,10 @@ TEST_P(PlannerProperties, RefusesOrVerifiesWithinItsTimeLimit) {
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult r = planner->Plan(s, options);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (wall > longest) {
+      longest = wall;
+      longest_what = what + ", " + ToString(r.status);
+    }
     EXPECT_EQ(r.message.find('\n'), std::string::npos) << what << ": " << r.message;
     if (!missing.empty()) {
       EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << what << " needs " << missing;
@@ -138,13 +144,18 @@ TEST_P(PlannerProperties, RefusesOrVerifiesWithinItsTimeLimit) {
     }
     EXPECT_LE(wall, 1.1 * options.time_limit_s + 0.25) << what;
     EXPECT_NE(r.status, PlanStatus::kInvalidInput) << what << ": " << r.message;
-    if (r.status == PlanStatus::kOk) EXPECT_TRUE(r.usable()) << what << ": ok without a path";
-    if (r.status != PlanStatus::kOk) EXPECT_FALSE(r.message.empty()) << what << ": " << ToString(r.status);
+    if (r.status == PlanStatus::kOk) {
+      EXPECT_TRUE(r.usable()) << what << ": ok without a path";
+    } else {
+      EXPECT_FALSE(r.message.empty()) << what << ": " << ToString(r.status);
+    }
     if (r.usable()) {
       EXPECT_EQ(VerifyPlan(s, r), "") << what;
       EXPECT_EQ(IndependentCheck(s, r), "") << what;
     }
   }
+  std::printf("longest plan %.3f s under a %.1f s limit: %s\n", longest, options.time_limit_s,
+              longest_what.c_str());
 }
 
 // How closely a planner keeps the same problem in another unit or frame.
@@ -206,7 +217,9 @@ TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
         worst[v.rotation_or_mirror] = std::max(worst[v.rotation_or_mirror],
                                                std::abs(r.length / r.turn_radius - base.length / base.turn_radius) /
                                                    (base.length / base.turn_radius));
-      if (expected.same_status) EXPECT_EQ(r.status, base.status) << what << ": " << r.message;
+      if (expected.same_status) {
+        EXPECT_EQ(r.status, base.status) << what << ": " << r.message;
+      }
       EXPECT_NEAR(r.length / r.turn_radius, base.length / base.turn_radius,
                   expected.tolerance * base.length / base.turn_radius)
           << what;
@@ -217,8 +230,8 @@ TEST_P(PlannerProperties, SameProblemInAnyUnitOrFrame) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, PlannerProperties, ::testing::ValuesIn(PlannerNames()),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;

@@ -521,7 +521,9 @@ Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19
     const double cooling = std::pow(1e-3, 1.0 / static_cast<double>(schedule));
     // A trial ends after half its schedule without a new best of its own.
     for (int64_t quiet = 0; quiet < schedule / 2; ++report->iterations, temperature *= cooling) {
-      if (budget.TimeUp()) {
+      // The clock is read every iteration: one re-picks every sample of the route (about a
+      // millisecond on 12 targets), so Budget::TimeUp's every-256th-call read overran by 0.2 s.
+      if (budget.TimeUpNow()) {
         report->time_up = true;
         return best;
       }

@@ -44,7 +44,8 @@ find_package(Threads REQUIRED)
 include(cmake/SensepathHelpers.cmake)
 
 # Dependency arrows point one way: experiments -> {dubins, linkage, discrete, touring, bounds}
-# -> core; {dubins, linkage} -> search -> core; {linkage, touring, bounds} -> dubins.
+# -> core; {dubins, linkage} -> search -> core; {linkage, touring, bounds} -> dubins;
+# touring -> {discrete, bounds}.
 add_subdirectory(core)
 add_subdirectory(search)
 add_subdirectory(dubins)

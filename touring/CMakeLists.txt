@@ -4,4 +4,4 @@
 sensepath_add_library(touring
   SOURCES src/problem.cc src/sample_graph.cc src/planner.cc src/register.cc
   PUBLIC_DEPS sensepath::core sensepath::dubins
-  PRIVATE_DEPS sensepath::discrete)
+  PRIVATE_DEPS sensepath::discrete sensepath::bounds)

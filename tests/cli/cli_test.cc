@@ -129,6 +129,8 @@ TEST_F(Cli, BadInputIsOneLineAndNonZero) {
   ExpectOneLineError(plan + "good.json --opt bogus=1", "unknown option 'bogus'");
   ExpectOneLineError(plan + "good.json --opt max_steps", "malformed option");
   ExpectOneLineError(plan + "good.json --opt max_steps=abc", "max_steps");
+  ExpectOneLineError("plan --scenario good.json --planner touring --opt bound_time_s=0", "bound_time_s");
+  ExpectOneLineError("plan --scenario good.json --planner touring --opt bound=maybe", "bound");
   ExpectOneLineError(plan + "good.json --time-limit -1", "--time-limit");
   ExpectOneLineError("verify --scenario good.json --plan missing.json", "--plan: cannot read");
   ExpectOneLineError("verify --scenario good.json --plan malformed.json", "malformed JSON");

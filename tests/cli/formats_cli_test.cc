@@ -2,7 +2,9 @@
 // `landscape` and `planners`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "sensepath/core/planner.h"
@@ -122,6 +124,15 @@ TEST_F(FormatsCli, PlannersListTheirCapabilities) {
     for (const char* k : {"open_paths", "closed_tours", "free_start", "footprints", "disk_sensor", "disk_regions"})
       EXPECT_TRUE(e["capabilities"][k].is_boolean()) << e["name"] << " " << k;
   }
+  // touring's optional lower bound is listed with its defaults (README, touring options).
+  const auto touring = std::find_if(j.begin(), j.end(), [](const auto& e) { return e["name"] == "touring"; });
+  ASSERT_NE(touring, j.end());
+  std::map<std::string, nlohmann::json> options;
+  for (const auto& o : (*touring)["options"]) options[o["key"]] = o;
+  ASSERT_TRUE(options.count("bound") && options.count("bound_time_s"));
+  EXPECT_EQ(options["bound"]["type"], "bool");
+  EXPECT_EQ(options["bound"]["default"], "false");
+  EXPECT_EQ(options["bound_time_s"]["type"], "real");
   const CliRun text = Sensepath("planners");
   EXPECT_NE(text.out.find("serves: open paths, footprints, disk sensor, disk regions"), std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -14,9 +15,11 @@
 #include <vector>
 
 #include "sensepath/core/angle.h"
+#include "sensepath/core/error.h"
 #include "sensepath/core/verify.h"
 #include "sensepath/discrete/register.h"
 #include "sensepath/dubins/dubins_path.h"
+#include "sensepath/touring/planner.h"
 #include "sensepath/touring/register.h"
 #include "support/cli.h"
 #include "support/dtspn.h"
@@ -288,6 +291,94 @@ TEST(Touring, HonestStatusesAtTheLimits) {
   const PlanResult e = one_round->Plan(s);
   EXPECT_TRUE(e.status == PlanStatus::kEvaluationLimit || e.status == PlanStatus::kOk);
   EXPECT_TRUE(e.usable());
+}
+
+// With bound=true the details carry a certified lower bound below the returned path, whose
+// length the checks re-fly (VerifyPlan, IndependentCheck), and below OptimalDTSPN's published
+// tours; the gap is the two's ratio. The bound is time-limited, so its value is not compared
+// with a direct call, only its soundness.
+void ExpectSoundBound(const Scenario& s, const PlanResult& r, double other_upper) {
+  ExpectValid(s, r);
+  const nlohmann::json& d = r.details;
+  ASSERT_TRUE(d.contains("lower_bound")) << s.id;
+  ASSERT_TRUE(d.at("lower_bound").is_number()) << s.id << ": " << d.dump();
+  const double lower = d.at("lower_bound"), upper = d.at("upper_bound"), gap = d.at("gap");
+  EXPECT_GT(lower, 0.0) << s.id;
+  // The bound holds to the sensing slack of core/sense.h (tour_bound.h), far below 1e-9 here.
+  EXPECT_LE(lower, r.length * (1.0 + 1e-9)) << s.id;
+  EXPECT_LE(lower, other_upper * (1.0 + 1e-9)) << s.id;
+  EXPECT_NEAR(upper, r.length, 1e-9 * r.length) << s.id;
+  EXPECT_NEAR(gap, r.length / lower - 1.0, 1e-9) << s.id;
+  EXPECT_GE(gap, -1e-9) << s.id;
+  EXPECT_NE(d.at("bound_status"), "invalid_input") << s.id;
+  EXPECT_GE(d.at("bound_rounds").get<int>(), 0) << s.id;
+}
+
+TEST(Touring, BoundIsBelowThePathAndTheBestPublishedTour) {
+  KeyValues kv = kQuick;
+  kv["bound"] = "true";
+  kv["bound_time_s"] = "1";
+  const auto touring = Registry().Create("touring", kv);
+  for (const Scenario& s : testing::ThesisScenarios(4, 3, 17)) {
+    const PlanResult r = touring->Plan(s);
+    ExpectSoundBound(s, r, r.length);
+  }
+  const std::vector<testing::DtspnTour> tours = testing::ReadDtspnTours();
+  ASSERT_FALSE(tours.empty());
+  const Scenario d = testing::DtspnScenario(tours.front());
+  ExpectSoundBound(d, touring->Plan(d), tours.front().upper_bound);
+}
+
+TEST(Touring, WithoutBoundTheDetailsHaveNoBoundKeys) {
+  const Scenario s = testing::ThesisScenarios(3, 1, 17).front();
+  const PlanResult r = Registry().Create("touring", kQuick)->Plan(s);
+  ExpectValid(s, r);
+  for (const char* key : {"lower_bound", "upper_bound", "gap", "bound_status", "bound_rounds", "bound_message"})
+    EXPECT_FALSE(r.details.contains(key)) << key;
+}
+
+TEST(Touring, BoundKeepsToTheTimeLimit) {
+  const Scenario s = testing::DtspnScenario(testing::ReadDtspnTours().back());
+  const auto touring = Registry().Create("touring", {{"bound", "true"}, {"bound_time_s", "60"}});
+  PlanOptions o;
+  o.time_limit_s = 0.5;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult r = touring->Plan(s, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(r.usable()) << r.message;
+  EXPECT_EQ(VerifyPlan(s, r), "");
+  // Loose, as the machine may be shared: the bound's 60 s would show as far more.
+  EXPECT_LT(wall, 0.8 + 1.0) << wall;
+  ASSERT_TRUE(r.details.contains("bound_status"));
+  const nlohmann::json& lower = r.details.at("lower_bound");
+  if (lower.is_number()) EXPECT_LE(lower.get<double>(), r.length * (1.0 + 1e-9));
+  else EXPECT_TRUE(r.details.contains("bound_message"));
+  // No time at all: the bound is skipped and says so.
+  o.time_limit_s = 1e-4;
+  const PlanResult none = touring->Plan(s, o);
+  EXPECT_TRUE(none.usable());
+  EXPECT_TRUE(none.details.at("lower_bound").is_null());
+  EXPECT_TRUE(none.details.at("gap").is_null());
+  EXPECT_EQ(none.details.at("bound_rounds"), 0);
+  EXPECT_TRUE(none.details.contains("bound_message"));
+}
+
+TEST(Touring, RefusesABoundTimeThatIsNotPositive) {
+  // By key=value (the CLI and configs) and set field by field in C++: both name the key.
+  for (const char* t : {"0", "-1", "nan"}) {
+    try {
+      Registry().Create("touring", {{"bound", "true"}, {"bound_time_s", t}});
+      ADD_FAILURE() << "bound_time_s=" << t << " was taken";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bound_time_s"), std::string::npos) << e.what();
+    }
+  }
+  TouringOptions o;
+  o.bound = true;
+  o.bound_time_s = 0.0;
+  const PlanResult r = TouringPlanner("touring", o).Plan(testing::ThesisScenarios(2, 1, 3).front());
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  EXPECT_NE(r.message.find("bound_time_s"), std::string::npos) << r.message;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/angle.h"
 #include "sensepath/core/sense.h"
 #include "sensepath/core/unit_frame.h"
@@ -40,6 +41,10 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("tree_seed", &tree_seed,
           "open paths: seed with where the exact tree search's path (optimal, at the run's step) senses each target");
   set.Add("tree_seed_time_s", &tree_seed_time_s, "most wall time of the seed's tree search (s; at most a quarter of the time limit)", 0.0, 3600.0);
+  set.Add("bound", &bound,
+          "after the path, a certified lower bound with the path's length as upper bound (details: lower_bound, gap)");
+  set.Add("bound_time_s", &bound_time_s, "most wall time of the bound (s; never beyond the time limit)", 1e-3,
+          3600.0);
 }
 
 bool TouringOptions::IsValid(std::string* error) const { return true; }
@@ -548,7 +553,35 @@ Refined Polish(const Problem& problem, const std::vector<Sample>& visits, double
   return out;
 }
 
+nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 }  // namespace
+
+// The bound of bounds/tour_bound.h beside the path in `result`: its length is the upper bound
+// only when the path senses every target (`senses`), else none is given.
+void TouringPlanner::AddBound(const Scenario& scenario, const PlanOptions& options, const Budget& budget,
+                              bool senses, PlanResult& result) const {
+  const double upper = senses ? result.path.length() : std::numeric_limits<double>::infinity();
+  const double left = options.time_limit_s - budget.elapsed_s();
+  nlohmann::json& d = result.details;
+  d["upper_bound"] = NumberOrNull(upper);
+  if (!(left > 0.0)) {
+    d["lower_bound"] = nullptr;
+    d["gap"] = nullptr;
+    d["bound_status"] = ToString(PlanStatus::kTimeLimit);
+    d["bound_rounds"] = 0;
+    d["bound_message"] = "touring: no time left for the bound";
+    return;
+  }
+  const bounds::TourBound b =
+      bounds::TourLowerBound(scenario, bounds::TourBoundOptions{}, upper, std::min(options_.bound_time_s, left));
+  const bool has = b.status != PlanStatus::kInvalidInput;
+  d["lower_bound"] = has ? NumberOrNull(b.lower_bound) : nlohmann::json(nullptr);
+  d["gap"] = has ? NumberOrNull(bounds::RelativeGap(upper, b.lower_bound)) : nlohmann::json(nullptr);
+  d["bound_status"] = ToString(b.status);
+  d["bound_rounds"] = b.rounds;
+  if (!b.message.empty()) d["bound_message"] = b.message;
+}
 
 PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& options,
                                   Budget& budget) const {
@@ -742,6 +775,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"tree_seed_length", std::isnan(seed_length) ? nlohmann::json(nullptr) : nlohmann::json(seed_length * frame.unit())},
                     {"order", order},
                     {"configurations", configurations}};
+  if (options_.bound) AddBound(scenario, options, budget, flies(visits), result);
   return result;
 }
 

@@ -35,6 +35,11 @@
 // the graph at the end), "rounds", "refinement_steps", "lns_iterations", "tree_seed_length" (the seed's
 // route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
+// With `bound`, also the certified lower bound of bounds/tour_bound.h with the path's length as
+// its upper bound, run after the path in the time left: "lower_bound" (scenario units; null when
+// skipped), "upper_bound" (the path's length; null if the path does not sense every target),
+// "gap" (upper / lower - 1, null without both), "bound_status", "bound_rounds", and
+// "bound_message" when the bound says why it stopped or was skipped.
 
 #include <cstdint>
 #include <string>
@@ -72,6 +77,13 @@ struct TouringOptions {
   /// than 0.5 s on 4 scenarios in 100 (more than 1.5 s on 2), and without the seed touring took
   /// another order on one of them, 11 % longer than the tree.
   double tree_seed_time_s = 1.5;
+  /// After the path, bound every path's length from below (bounds/tour_bound.h, its default
+  /// options) with the path's length as upper bound, so a run reports how far it can be from
+  /// the optimum.
+  bool bound = false;
+  /// Most wall time of the bound (s, at least 1 ms), and never beyond the run's time limit: the bound
+  /// takes what the path left, and is skipped when nothing is left.
+  double bound_time_s = 10.0;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;
@@ -84,6 +96,8 @@ class TouringPlanner : public PlannerWithOptions<TouringOptions> {
  private:
   PlanResult DoPlan(const Scenario& scenario, const PlanOptions& options,
                     Budget& budget) const override;
+  void AddBound(const Scenario& scenario, const PlanOptions& options, const Budget& budget, bool senses,
+                PlanResult& result) const;
 };
 
 }  // namespace sensepath::touring

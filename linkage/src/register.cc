@@ -18,7 +18,7 @@ void RegisterLinkagePlanners(PlannerRegistry& registry) {
   registry.Add<SearchPlanner<search::Nlopt, Linkage>>(
       "linkage-nlopt", "linkage strings, any NLopt algorithm, then a local polish (§2.3, §2.2.4)");
   registry.Add<SearchPlanner<search::Ipopt, Linkage>>(
-      "linkage-ipopt", "linkage strings, Ipopt with finite-difference gradients (§2.3, §2.2.4)");
+      "linkage-ipopt", "linkage strings, Ipopt with exact gradients (§2.3, §2.2.4)");
 }
 
 void RegisterLinkageParameterizations(search::ParameterizationRegistry& registry) {

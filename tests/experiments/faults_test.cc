@@ -218,8 +218,10 @@ TEST_F(Faults, SigkillAtRandomMomentsThenResumeEqualsACleanRun) {
   const double sweep_s = std::stod(timing.err.substr(at_s));
   ASSERT_GT(sweep_s, 0.0) << timing.err;
   std::mt19937_64 rng(2003);
-  int cut = 0;
-  for (int trial = 0; trial < 50; ++trial) {
+  // At least 50 kills, and on until 25 of them have landed mid-sweep: on a loaded machine the
+  // sweep's time varies from run to run, and a fixed 50 then left as few as 22 mid-sweep.
+  int cut = 0, trial = 0;
+  for (; trial < 200 && (trial < 50 || cut < 25); ++trial) {
     const std::string db = "kill" + std::to_string(trial) + ".sqlite";
     const pid_t pid = Spawn({"experiment", "sweep.yaml", "--db", db, "--jobs", "2"});
     for (int i = 0; i < 5000 && !fs::exists(dir_ / db); ++i)
@@ -238,8 +240,8 @@ TEST_F(Faults, SigkillAtRandomMomentsThenResumeEqualsACleanRun) {
     ASSERT_EQ(Lengths(dir_ / db), clean) << "trial " << trial;
     fs::remove(dir_ / db);
   }
-  EXPECT_GE(cut, 25) << "too few of the 50 kills landed mid-sweep for the test to prove much";
-  std::cout << cut << " of 50 kills landed before the sweep's end\n";
+  EXPECT_GE(cut, 25) << "too few of the " << trial << " kills landed mid-sweep for the test to prove much";
+  std::cout << cut << " of " << trial << " kills landed before the sweep's end\n";
 }
 
 }  // namespace

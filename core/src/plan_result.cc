@@ -124,4 +124,6 @@ PlanResult PlanResultFromJson(const json& j) {
   return r;
 }
 
+nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 }  // namespace sensepath

@@ -8,21 +8,11 @@
 
 #include "sensepath/core/angle.h"
 #include "sensepath/dubins/dubins_string.h"
+#include "support/derivative.h"
 #include "support/scenarios.h"
 
 namespace sensepath::dubins {
 namespace {
-
-// Central difference of StringLength in psi[i] with step h.
-double Central(const StringProblem& p, const std::vector<int>& order, std::vector<double> psi,
-               size_t i, double h) {
-  const double x = psi[i];
-  psi[i] = x + h;
-  const double up = StringLength(p, order, psi);
-  psi[i] = x - h;
-  const double down = StringLength(p, order, psi);
-  return (up - down) / (2.0 * h);
-}
 
 TEST(StringGradient, MatchesCentralDifferencesAwayFromWordSwitches) {
   std::mt19937_64 rng(2024);
@@ -46,12 +36,12 @@ TEST(StringGradient, MatchesCentralDifferencesAwayFromWordSwitches) {
           EXPECT_NEAR(len, StringLength(p, order, psi), 1e-12 * len);
           for (size_t i = 0; i < psi.size(); ++i) {
             ++points;
-            // Smooth here when two step sizes agree (a word switch within the step breaks it).
-            const double coarse = Central(p, order, psi, i, 1e-4), fine = Central(p, order, psi, i, 1e-5);
             const double unit = p.rho;  // d length / d heading is a length
-            if (std::abs(coarse - fine) > 1e-6 * std::max(std::abs(fine), unit)) continue;
+            const auto fine = testing::SmoothDerivative(
+                [&](const std::vector<double>& v) { return StringLength(p, order, v); }, psi, i, unit);
+            if (!fine) continue;  // a word switch within the step
             ++checked;
-            EXPECT_NEAR(grad[i], fine, 1e-6 * std::max(std::abs(fine), unit))
+            EXPECT_NEAR(grad[i], *fine, 1e-6 * std::max(std::abs(*fine), unit))
                 << s.id << " n " << n << " heading " << i << " scale " << scale;
           }
         }

@@ -10,22 +10,12 @@
 #include "sensepath/core/angle.h"
 #include "sensepath/core/scenario.h"
 #include "sensepath/linkage/linkage_string.h"
+#include "support/derivative.h"
 
 namespace sensepath::linkage {
 namespace {
 
 constexpr double kR = 1700.0;
-
-// Central difference of LinkageStringLength in x[i] with step h.
-double Central(const LinkageProblem& p, const std::vector<int>& order, std::vector<double> x,
-               size_t i, double h) {
-  const double at = x[i];
-  x[i] = at + h;
-  const double up = LinkageStringLength(p, order, x);
-  x[i] = at - h;
-  const double down = LinkageStringLength(p, order, x);
-  return (up - down) / (2.0 * h);
-}
 
 TEST(LinkageGradient, MatchesCentralDifferencesAwayFromConfigurationSwitches) {
   std::mt19937_64 rng(2025);
@@ -66,11 +56,11 @@ TEST(LinkageGradient, MatchesCentralDifferencesAwayFromConfigurationSwitches) {
       for (const auto& s : BuildLinkageString(p, order, x).segments) lengthened += s.lengthened;
       for (size_t i = 0; i < x.size(); ++i) {
         ++points;
-        // Smooth here when two step sizes agree (a switch within the step breaks it).
-        const double coarse = Central(p, order, x, i, 1e-4), fine = Central(p, order, x, i, 1e-5);
-        if (std::abs(coarse - fine) > 1e-6 * std::max(std::abs(fine), kR)) continue;
+        const auto fine = testing::SmoothDerivative(
+            [&](const std::vector<double>& v) { return LinkageStringLength(p, order, v); }, x, i, kR);
+        if (!fine) continue;  // a switch within the step
         ++checked;
-        EXPECT_NEAR(grad[i], fine, 1e-6 * std::max(std::abs(fine), kR))
+        EXPECT_NEAR(grad[i], *fine, 1e-6 * std::max(std::abs(*fine), kR))
             << "standoff " << c.standoff << " offset " << c.offset << " trial " << trial
             << " variable " << i;
       }

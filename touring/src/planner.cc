@@ -553,8 +553,6 @@ Refined Polish(const Problem& problem, const std::vector<Sample>& visits, double
   return out;
 }
 
-nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 }  // namespace
 
 // The bound of bounds/tour_bound.h beside the path in `result`: its length is the upper bound
@@ -772,7 +770,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"rounds", rounds},
                     {"refinement_steps", refinement_steps},
                     {"lns_iterations", lns.iterations},
-                    {"tree_seed_length", std::isnan(seed_length) ? nlohmann::json(nullptr) : nlohmann::json(seed_length * frame.unit())},
+                    {"tree_seed_length", NumberOrNull(seed_length * frame.unit())},
                     {"order", order},
                     {"configurations", configurations}};
   if (options_.bound) AddBound(scenario, options, budget, flies(visits), result);

@@ -17,8 +17,6 @@ namespace {
 // Planners tried for the upper bound when none is named: the first that serves the scenario.
 const char* const kUpperPlanners[] = {"touring", "optimal", "dubins-global", "nilrta"};
 
-nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 }  // namespace
 
 Command AddBoundCommand(CLI::App& parent) {

@@ -68,6 +68,9 @@ struct PlanResult {
   bool usable() const { return senses_all && closes && status != PlanStatus::kInvalidInput; }
 };
 
+/// A number for details and JSON output: null when it is not finite (JSON has no inf or NaN).
+nlohmann::json NumberOrNull(double v);
+
 /// JSON of schema sensepath.plan/1 (docs/formats.md).
 nlohmann::json ToJson(const PlanResult& result);
 /// Reads a plan JSON back (for `sensepath verify`); throws InputError naming a bad field.

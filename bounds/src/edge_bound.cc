@@ -363,7 +363,7 @@ bool CentreConfiguration(const Cell& c, const Cell& root, Pose* pose) {
 }  // namespace
 
 double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
-                      const EdgeBoundOptions& options) {
+                      const EdgeBoundOptions& options, bool* converged) {
   // Lengths are invariant under translation: the search runs with `from`'s centre at the
   // origin, so that a translated problem is searched the same way.
   const auto moved = [origin = from.center](Cell c) {
@@ -372,6 +372,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
   };
   CellPair root{moved(from), moved(to)};
   root.lb = IntervalLowerBound(root.from, root.to, rho);
+  if (converged) *converged = false;
   if (options.max_splits <= 0) return root.lb;
   // Plain cells: only the displacement matters (header, 1), so all position freedom goes to
   // one end, a disk of radius r0 + r1, and the search splits that one disk.
@@ -417,6 +418,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
     }
   }
   const double lower = open.empty() ? upper : std::min(open.top().lb, upper);
+  if (converged) *converged = lower >= upper - tol;
   return std::max(0.0, lower);
 }
 

@@ -11,6 +11,7 @@
 #include "sensepath/core/error.h"
 #include "sensepath/core/planner.h"
 #include "sensepath/core/sense.h"
+#include "sensepath/dubins/dubins_path.h"
 
 namespace sensepath::bounds {
 
@@ -207,6 +208,80 @@ class Relaxation {
     return changed;
   }
 
+  // A path through one configuration of each piece of a relaxed tour (a given start; the
+  // pieces in order): each piece's centre configuration, moved by a compass search over every
+  // visit's boundary parameter and heading (each within its own boundary, any heading: every
+  // such configuration senses its target) to shorten the chain of Dubins paths joining them,
+  // then flown and kept only if it re-flies sensing every target (core/sense.h). An open path
+  // ends where it first senses the last of them. Returns that path, or an empty one.
+  Path FlyThrough(const std::vector<int>& tour) const {
+    const int m = static_cast<int>(tour.size());
+    if (start_ < 0 || m == 0) return {};
+    struct Visit {
+      double u, psi, du, dpsi;
+    };
+    std::vector<Visit> visits;
+    for (const int c : tour) {
+      const Piece& p = pieces_[c];
+      visits.push_back({0.5 * (p.u0 + p.u1), 0.5 * (p.h0 + p.h1), std::max(p.u1 - p.u0, 1e-3),
+                        std::max(p.h1 - p.h0, 1e-3)});
+    }
+    const Pose start = scenario_.start;
+    const auto pose = [&](int k) { return k < 0 || k >= m ? start : VisitPose(tour[k], visits[k].u, visits[k].psi); };
+    // The legs into and out of visit k (the return leg only when the tour closes).
+    const auto around = [&](int k) {
+      double len = dubins::DubinsShortestLength(pose(k - 1), pose(k), rho_);
+      if (k + 1 < m || scenario_.closed()) len += dubins::DubinsShortestLength(pose(k), pose(k + 1), rho_);
+      return len;
+    };
+    // Steps from the cells' widths down to a thousandth of them: cells shrink round by round,
+    // and the search of a later round starts nearer the optimum.
+    for (double scale = 1.0, sweeps = 0; scale > 1e-3 && sweeps < 200; ++sweeps) {
+      bool moved = false;
+      for (int k = 0; k < m; ++k)
+        for (const int param : {0, 1})
+          for (const double sign : {1.0, -1.0}) {
+            Visit& v = visits[k];
+            const Visit before = v;
+            const double here = around(k);
+            (param == 0 ? v.u : v.psi) += sign * scale * (param == 0 ? v.du : v.dpsi);
+            if (sets_[pieces_[tour[k]].set].disk_radius == 0.0) v.u = std::clamp(v.u, 0.0, 1.0);
+            if (around(k) < here) {
+              moved = true;
+            } else {
+              v = before;
+            }
+          }
+      if (!moved) scale *= 0.5;
+    }
+    Path path(start, rho_);
+    for (int k = 0; k < m + (scenario_.closed() ? 1 : 0); ++k) {
+      const Pose from = pose(k - 1);
+      path.Append(dubins::DubinsShortest(from, pose(k), rho_).ToPath(from));
+    }
+    const auto sensed = Sense(scenario_, path);
+    double end = 0.0;
+    for (const auto& s : sensed) {
+      if (!s) return {};
+      end = std::max(end, *s);
+    }
+    if (scenario_.closed()) return path;
+    // Cut where the last target is first sensed (a hair beyond, for rounding), if it still
+    // re-flies sensing every target.
+    end += 1e-12 * end;
+    Path cut(start, rho_);
+    for (const Segment& seg : path.segments()) {
+      const double left = end - cut.length();
+      if (left <= 0.0) break;
+      cut.Append(seg.kind, std::min(seg.length, left));
+    }
+    for (const auto& s : Sense(scenario_, cut))
+      if (!s) return path;
+    return cut;
+  }
+
+  bool Exact(int from, int to) const { return tight_[from][to] == kExact; }
+
   struct Solution {
     double lower = 0.0;
     bool complete = false;   // the search finished (lower is the relaxed optimum)
@@ -264,14 +339,16 @@ class Relaxation {
             w = std::max(w, weights_[x][y]);
     }
     weights_[from][to] = w;
-    tight_[from][to] = false;
+    tight_[from][to] = kLoose;
   }
 
   // Raises the edge to its branch-and-bound bound (EdgeLowerBound); false when it already was.
   bool Tighten(int from, int to) {
-    if (tight_[from][to] || !(weights_[from][to] < kInf)) return false;
-    tight_[from][to] = true;
-    const double w = EdgeLowerBound(pieces_[from].cell, pieces_[to].cell, rho_, options_.edge);
+    if (tight_[from][to] != kLoose || !(weights_[from][to] < kInf)) return false;
+    bool converged = false;
+    const double w =
+        EdgeLowerBound(pieces_[from].cell, pieces_[to].cell, rho_, options_.edge, &converged);
+    tight_[from][to] = converged ? kExact : kTight;
     weights_[from][to] = std::max(weights_[from][to], w);
     return true;
   }
@@ -326,6 +403,25 @@ class Relaxation {
     }
   }
 
+  // The configuration of piece `c`'s boundary at parameter u (a disk's circle angle, or the
+  // fraction along a footprint edge, clamped to it) with heading psi, its sensed point moved
+  // inward by kInset of the set's size so that rounding in re-flying keeps it sensed.
+  Pose VisitPose(int c, double u, double psi) const {
+    constexpr double kInset = 1e-6;
+    const Piece& p = pieces_[c];
+    const SensingSet& set = sets_[p.set];
+    if (set.disk_radius > 0.0) {
+      const double r = set.disk_radius * (1.0 - kInset);
+      return {set.t.x() + r * std::cos(u), set.t.y() + r * std::sin(u), psi};
+    }
+    const auto& v = scenario_.sensor.vertices();
+    const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
+    const Eigen::Vector2d body =
+        a + std::clamp(u, 0.0, 1.0) * (b - a) - kInset * scenario_.sensor.reach() * scenario_.sensor.normals()[p.edge];
+    const double cs = std::cos(psi), sn = std::sin(psi);
+    return {set.t.x() - (cs * body.x() - sn * body.y()), set.t.y() - (sn * body.x() + cs * body.y()), psi};
+  }
+
   // The disk of positions and the heading interval of a piece.
   //  * Disk of radius r about t, arc of half-angle h <= pi/2 about angle m: inside the disk of
   //    centre t + r cos(h) u(m) and radius r sin(h) (the chord's disk), else the whole disk.
@@ -361,6 +457,10 @@ class Relaxation {
   std::vector<SensingSet> sets_;
   std::vector<Piece> pieces_;
   std::vector<std::vector<double>> weights_;
+  // An edge's state: its interval bound only; raised by the branch and bound; raised by a
+  // branch and bound that closed to its tolerance (the edge is then the least length over its
+  // cells but for that tolerance, and splitting its cells cannot raise it by more).
+  static constexpr char kLoose = 0, kTight = 1, kExact = 2;
   std::vector<std::vector<char>> tight_;
   int computed_ = 0;
   int start_ = -1;
@@ -664,6 +764,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
   Relaxation relax(scenario, options);
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
+    upper_bound = out.upper_bound;
     relax.ComputeEdges();
     const auto sol = relax.Solve(deadline, upper_bound);
     // Cells dropped earlier held no tour below the upper bound, a path's length (header).
@@ -672,7 +773,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.lower_bound = std::max(out.lower_bound, lower);
       out.order.clear();
       for (int p : sol.pieces) out.order.push_back(relax.PieceTarget(p));
-      out.progress.push_back({elapsed(), out.lower_bound, upper_bound});
+      out.progress.push_back({elapsed(), out.lower_bound, out.upper_bound});
     }
     if (upper_bound <= out.lower_bound * gap_target) {
       out.status = PlanStatus::kOk;
@@ -712,8 +813,21 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     // tour is tightened and split in the same round.
     if (relax.TightenAlong(stages) && !scenario.free_start) continue;
     ++out.rounds;
+    // A path through the relaxed optimum's cells: as they shrink it approaches the optimum,
+    // and a shorter upper bound drops more cells.
+    if (Path path = relax.FlyThrough(sol.pieces); !path.empty() && path.length() < out.upper_bound) {
+      out.upper_bound = path.length();
+      out.upper_path = std::move(path);
+      out.progress.push_back({elapsed(), out.lower_bound, out.upper_bound});
+    }
     bool split = true;
-    for (auto& stage : stages) {
+    for (size_t k = 0; k < stages.size(); ++k) {
+      auto& stage = stages[k];
+      // An open path's last cell has one edge, into it: when that edge is already the least
+      // length over the whole cell, splitting the cell cannot raise the relaxed optimum.
+      if (!scenario.closed() && k + 1 == stages.size() && k > 0 &&
+          relax.Exact(sol.pieces[k - 1], sol.pieces[k]))
+        continue;
       std::vector<int> children;
       split = relax.Split(stage.front(), &children) && split;
       if (!children.empty()) stage = children;

@@ -11,6 +11,7 @@
 
 #include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/angle.h"
+#include "sensepath/core/sense.h"
 #include "sensepath/dubins/dubins_path.h"
 #include "sensepath/experiments/builtin.h"
 #include "support/dtspn.h"
@@ -227,6 +228,43 @@ TEST(TourBound, NeverDecreasesUnderRefinement) {
         EXPECT_GE(b.progress[k].lower_bound, b.progress[k - 1].lower_bound);
     }
   }
+}
+
+TEST(TourBound, OwnPathSensesEveryTargetAndIsAsLongAsItsUpperBound) {
+  // The bound's own path (a given start, no upper bound given) re-flown from the scenario's
+  // start: it senses every target, an open one first senses the last of them at its end, a
+  // closed one ends at the start pose, and its length is the upper bound stated.
+  int paths = 0;
+  for (const Scenario& s : SmallScenarios()) {
+    if (s.free_start) continue;
+    TourBoundOptions o;
+    o.max_rounds = 30;
+    const TourBound b = TourLowerBound(s, o);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    if (b.upper_path.empty()) continue;
+    ++paths;
+    const Path& path = b.upper_path;
+    EXPECT_EQ(path.start().x, s.start.x);
+    EXPECT_EQ(path.start().y, s.start.y);
+    EXPECT_EQ(path.start().heading, s.start.heading);
+    EXPECT_EQ(path.turn_radius(), s.vehicle.turn_radius);
+    EXPECT_NEAR(path.length(), b.upper_bound, 1e-9 * b.upper_bound) << s.id;
+    EXPECT_LE(b.lower_bound, b.upper_bound) << s.id;
+    double last = 0.0;
+    for (const auto& sensed : Sense(s, path)) {
+      ASSERT_TRUE(sensed.has_value()) << s.id;
+      last = std::max(last, *sensed);
+    }
+    if (s.closed()) {
+      const Pose end = path.end();
+      EXPECT_NEAR(end.x, s.start.x, 1e-6 * s.vehicle.turn_radius) << s.id;
+      EXPECT_NEAR(end.y, s.start.y, 1e-6 * s.vehicle.turn_radius) << s.id;
+      EXPECT_NEAR(std::remainder(end.heading - s.start.heading, kTwoPi), 0.0, 1e-6) << s.id;
+    } else {
+      EXPECT_NEAR(last, path.length(), 1e-6 * path.length()) << s.id;
+    }
+  }
+  EXPECT_GE(paths, 6);  // a relaxed optimum's cells give a path on most of them
 }
 
 Scenario Similar(const Scenario& s, double scale, double turn, const Eigen::Vector2d& shift) {

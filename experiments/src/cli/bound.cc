@@ -74,6 +74,13 @@ Command AddBoundCommand(CLI::App& parent) {
             const bounds::TourBound b = bounds::TourLowerBound(scenario, options, upper, remaining);
             if (b.status == PlanStatus::kInvalidInput) throw InputError(b.message);
             const double rt = scenario.vehicle.turn_radius;
+            // The bound's own path may be shorter than the planner's (TourBound::upper_path).
+            const double planner_gap = bounds::RelativeGap(upper, b.lower_bound);
+            const bool own = !b.upper_path.empty();
+            if (own) {
+              upper = b.upper_bound;
+              name = "bound";
+            }
             const double gap = bounds::RelativeGap(upper, b.lower_bound);
             if (a->json) {
               nlohmann::json j = {{"schema", "sensepath.bound/1"},
@@ -82,6 +89,7 @@ Command AddBoundCommand(CLI::App& parent) {
                                   {"lower_bound_rt", b.lower_bound / rt},
                                   {"upper_bound", NumberOrNull(upper)},
                                   {"gap", NumberOrNull(gap)},
+                                  {"planner_gap", NumberOrNull(planner_gap)},
                                   {"upper_planner", name},
                                   {"rounds", b.rounds},
                                   {"cells", b.cells},
@@ -101,7 +109,9 @@ Command AddBoundCommand(CLI::App& parent) {
               std::cout << "lower bound  " << b.lower_bound << " (" << b.lower_bound / rt << " Rt)\n";
               if (std::isfinite(upper))
                 std::cout << "upper bound  " << upper << " (" << upper / rt << " Rt, " << name << ")\n"
-                          << "gap          " << 100.0 * gap << " %\n";
+                          << "gap          " << 100.0 * gap << " %"
+                          << (own ? " (the planner's path: " + std::to_string(100.0 * planner_gap) + " %)" : "")
+                          << "\n";
               else
                 std::cout << "upper bound  none" << (name.empty() ? " (no planner serves this scenario)" : "") << "\n";
               std::cout << "rounds       " << b.rounds << ", cells " << b.cells << "\n";

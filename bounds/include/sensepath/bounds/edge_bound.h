@@ -111,9 +111,11 @@ struct EdgeBoundOptions {
 };
 
 /// Lower bound on the length of every Dubins path (turn radius `rho` > 0) from a configuration of
-/// `from` to one of `to`; <= the true minimum (header). Never negative.
+/// `from` to one of `to`; <= the true minimum (header). Never negative. `converged`, if given,
+/// tells whether the branch and bound closed to its tolerance: the bound is then within
+/// `tolerance_rt` turning radii of a real length between the cells (so of their least length).
 double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
-                      const EdgeBoundOptions& options = {});
+                      const EdgeBoundOptions& options = {}, bool* converged = nullptr);
 
 /// The interval bound of step 3-4 alone (no splitting), for tests and callers that split cells
 /// themselves.

@@ -45,7 +45,15 @@
 // optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
 // most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
 // Either way the bound is at most |P|; it never decreases, since dropping cells only removes
-// tours. (A planner's path senses with the 1e-6 slack of core/sense.h, so with its length as U
+// tours. U may fall during the run (the bound's own path below; cells dropped against an earlier
+// U' >= U stay valid: |P| >= U' >= U), and it is always a real path's length.
+// With a given start the bound also flies its own path through configurations of each relaxed
+// optimum's cells (any configuration of a sensing set senses its target), and a shorter one than
+// U, once re-flown and checked to sense every target (core/sense.h), becomes U.
+// An open path's last cell has a single edge, into it: once that edge's branch and bound has
+// closed to its tolerance it is the least length into the whole cell (but for the tolerance), and
+// the cell is not split further for that tour (splitting never lowers a bound, so this only
+// saves cells). (A planner's path senses with the 1e-6 slack of core/sense.h, so with its length as U
 // the bound holds to that slack.)
 
 #include <limits>
@@ -54,6 +62,7 @@
 
 #include "sensepath/bounds/edge_bound.h"
 #include "sensepath/core/options.h"
+#include "sensepath/core/path.h"
 #include "sensepath/core/plan_result.h"
 #include "sensepath/core/scenario.h"
 
@@ -91,6 +100,10 @@ struct TourBound {
   std::string message;
   double lower_bound = 0.0;
   double upper_bound = std::numeric_limits<double>::infinity();
+  /// The bound's own path (through configurations of a relaxed optimum's cells) when it is
+  /// shorter than the upper bound given: it senses every target, and its length is
+  /// `upper_bound`. Empty otherwise.
+  Path upper_path;
   std::vector<int> order;  ///< targets in the relaxed optimum's order
   int rounds = 0;          ///< refinement rounds (solves that only tightened edges not counted)
   int cells = 0;           ///< live cells at the end

@@ -162,12 +162,18 @@ void ExpectLimitHonoured(int targets) {
     EXPECT_LE(r.stats.wall_s, wall);
     if (r.status == PlanStatus::kOk) {
       EXPECT_TRUE(r.senses_all) << name;
-      if (name == "lrta") EXPECT_TRUE(r.details["converged"].get<bool>()) << name;  // nilrta: run_limit
-      if (r.details.contains("proved_optimal")) EXPECT_TRUE(r.details["proved_optimal"].get<bool>()) << name;
+      if (name == "lrta") {
+        EXPECT_TRUE(r.details["converged"].get<bool>()) << name;  // nilrta: run_limit
+      }
+      if (r.details.contains("proved_optimal")) {
+        EXPECT_TRUE(r.details["proved_optimal"].get<bool>()) << name;
+      }
     } else {
       EXPECT_TRUE(r.status == PlanStatus::kTimeLimit || r.status == PlanStatus::kStepLimit)
           << name << " " << targets << ": " << ToString(r.status) << " " << r.message;
-      if (r.status == PlanStatus::kTimeLimit) EXPECT_GE(r.stats.wall_s, 1.0) << name;
+      if (r.status == PlanStatus::kTimeLimit) {
+        EXPECT_GE(r.stats.wall_s, 1.0) << name;
+      }
     }
     std::cout << name << " on " << targets << " targets: " << ToString(r.status) << " in " << wall
               << " s\n";

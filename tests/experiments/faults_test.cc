@@ -205,7 +205,9 @@ TEST_F(Faults, ReadOnlyDatabaseOrFolderIsOneLineAndNothingChanges) {
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << db << "\n" << err;
     EXPECT_NE(err.find(db), std::string::npos) << err;
     EXPECT_EQ(fs::exists(dir_ / db), existed) << db;
-    if (existed) EXPECT_EQ(Slurp(dir_ / db), before) << db << " was written";
+    if (existed) {
+      EXPECT_EQ(Slurp(dir_ / db), before) << db << " was written";
+    }
   }
   fs::permissions(dir_ / "ro", fs::perms::all);
 }

@@ -73,7 +73,9 @@ TEST(EdgeBound, PointCellsGiveThePointToPointDubinsLength) {
       const double lb = IntervalLowerBound(a, b, rho);
       ASSERT_LE(lb, exact + 1e-9 * rho) << i;
       ASSERT_NEAR(lb, exact, 1e-6 * rho) << i;
-      ASSERT_NEAR(EdgeLowerBound(a, b, rho), lb, 1e-6 * rho) << i;
+      bool converged = false;
+      ASSERT_NEAR(EdgeLowerBound(a, b, rho, {}, &converged), lb, 1e-6 * rho) << i;
+      ASSERT_TRUE(converged) << i;  // the bound is the length there
     }
   }
 }

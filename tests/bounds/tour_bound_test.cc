@@ -287,12 +287,14 @@ Scenario Similar(const Scenario& s, double scale, double turn, const Eigen::Vect
 }
 
 TEST(TourBound, SameInTurningRadiiForAScaledTranslatedRotatedScenario) {
-  // The first relaxation is the same problem in turning radii, so its bound is the same up to
-  // rounding. Refinement splits the cells of the relaxed optimum, and where two relaxed tours tie
-  // to rounding the two scenarios may split different cells: the refined bounds are both valid
-  // and close, not equal.
+  // The first relaxation with interval-bound edges is the same problem in turning radii, so its
+  // bound is the same up to rounding (an edge's branch and bound is the same only to its
+  // tolerance, and the tours it lifts differ with it). Refinement splits the cells of the
+  // relaxed optimum, and where two relaxed tours tie to rounding the two scenarios may split
+  // different cells: the refined bounds are both valid and close, not equal.
   TourBoundOptions first;
   first.max_rounds = 1;
+  first.edge.max_splits = 0;
   for (const Scenario& s : SmallScenarios()) {
     const Scenario t = Similar(s, 0.37, 1.1, {-250.0, 900.0});
     const double rs = s.vehicle.turn_radius, rt = t.vehicle.turn_radius;

@@ -27,8 +27,9 @@
 // bounds the Dubins distance between any two cells from below. The least total over orders and
 // cells (the relaxed generalized TSP, solved exactly by best-first search; its least open bound
 // when stopped early) is therefore a lower bound. An edge starts at the interval bound and is
-// raised by the branch and bound when a relaxed optimum runs through it (both bound the same
-// cell pair), so every solve gives a bound; with a given start a relaxed optimum with such
+// raised by the branch and bound when a relaxed optimum (or, with a given start, one of the next
+// shortest relaxed tours) runs through it (both bound the same cell pair), so every solve gives
+// a bound; with a given start a relaxed optimum with such
 // loose edges is tightened and solved again (finitely often: each pass tightens one of
 // finitely many edges) before refinement splits its cells; a child cell's edges keep at least
 // their parent's bound, so the bound never decreases.

@@ -287,6 +287,42 @@ Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
   return c;
 }
 
+Cell ArcCell(const Eigen::Vector2d& t, double radius, double phi_lo, double phi_width,
+             double beta_lo, double beta_width, double rho) {
+  Cell c;
+  const double h = 0.5 * phi_width, phi = phi_lo + h, beta = beta_lo + 0.5 * beta_width;
+  const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
+  const double widen = 1.0 + 1e-12;
+  if (h <= 0.5 * kPi) {
+    c.center = t + radius * std::cos(h) * u;
+    c.radius = radius * std::sin(h) * widen;
+  } else {
+    c.center = t;
+    c.radius = radius * widen;
+  }
+  c.heading_lo = phi_lo + 0.5 * kPi + beta_lo;
+  c.heading_width = std::min(phi_width + beta_width, kTwoPi);
+  // t + R(phi_m) a(beta_m) and the header's radius, for a = radius e_x - side rho u(beta).
+  const double turn = 2.0 * std::sin(std::min(0.25 * phi_width, 0.5 * kPi));
+  const double swing = 2.0 * rho * std::sin(std::min(0.25 * beta_width, 0.5 * kPi));
+  const auto circle = [&](double side, Eigen::Vector2d* centre, double* r) {
+    const Eigen::Vector2d a(radius - side * rho * std::cos(beta), -side * rho * std::sin(beta));
+    *centre = t + Eigen::Vector2d(u.x() * a.x() - u.y() * a.y(), u.y() * a.x() + u.x() * a.y());
+    *r = (swing + turn * a.norm()) * widen;
+  };
+  c.circles_rho = rho;
+  circle(1.0, &c.left_center, &c.left_radius);
+  circle(-1.0, &c.right_center, &c.right_radius);
+  c.arc = true;
+  c.target = t;
+  c.disk_radius = radius;
+  c.phi_lo = phi_lo;
+  c.phi_width = phi_width;
+  c.beta_lo = beta_lo;
+  c.beta_width = beta_width;
+  return c;
+}
+
 double IntervalLowerBound(const Cell& from, const Cell& to, double rho) {
   // Without circle disks of their own, the cells' derived ones are step 3's: nothing to meet.
   if (!OwnCircles(from, rho) && !OwnCircles(to, rho)) return BoxBound(WholeBox(from, to), rho, nullptr);
@@ -304,13 +340,20 @@ struct CellPair {
 
 // How far splitting a cell's headings (`heading`) or its positions moves its configurations:
 // a heading interval w moves a footprint cell's circle centres by up to |b_m -+ rho e_y| w / 2,
-// a plain cell's by rho w / 2; a footprint segment moves them by half its length, a disk by its
-// radius.
+// a plain cell's by rho w / 2, an arc cell's beta interval w by rho w / 2; a footprint segment
+// moves them by half its length, a disk by its radius, an arc of angle w by up to
+// max(radius, |a(beta_m)|) w / 2 (ArcCell).
 struct Extent {
   double heading, position;
 };
 
 Extent ExtentOf(const Cell& c, double rho) {
+  if (c.arc) {
+    const double beta = c.beta_lo + 0.5 * c.beta_width;
+    const double reach = std::max(c.disk_radius, std::hypot(c.disk_radius + rho * std::abs(std::cos(beta)),
+                                                            rho * std::sin(beta)));
+    return {0.5 * rho * c.beta_width, 0.5 * c.phi_width * reach};
+  }
   if (c.footprint) {
     const Eigen::Vector2d bm = 0.5 * (c.b0 + c.b1), side(0.0, rho);
     return {0.5 * c.heading_width * std::max((bm - side).norm(), (bm + side).norm()),
@@ -324,6 +367,13 @@ Extent ExtentOf(const Cell& c, double rho) {
 // the radius, 60 degrees apart from direction `base`: the box's own displacement, which turns
 // with the problem).
 std::vector<Cell> SplitCell(const Cell& c, bool heading, double base, double rho) {
+  if (c.arc) {
+    const double pw = heading ? c.phi_width : 0.5 * c.phi_width;
+    const double bw = heading ? 0.5 * c.beta_width : c.beta_width;
+    return {ArcCell(c.target, c.disk_radius, c.phi_lo, pw, c.beta_lo, bw, rho),
+            ArcCell(c.target, c.disk_radius, heading ? c.phi_lo : c.phi_lo + pw, pw,
+                    heading ? c.beta_lo + bw : c.beta_lo, bw, rho)};
+  }
   if (heading) {
     const double half = 0.5 * c.heading_width;
     if (c.footprint)
@@ -352,9 +402,15 @@ std::vector<Cell> SplitCell(const Cell& c, bool heading, double base, double rho
 }
 
 // A configuration of the cell: its centre and middle heading (for a footprint cell, the one at
-// the segment's midpoint and the middle heading), or none when a covering disk's centre lies
-// outside the cell it was cut from.
+// the segment's midpoint and the middle heading; for an arc cell, the arc's middle point and
+// middle beta), or none when a covering disk's centre lies outside the cell it was cut from.
 bool CentreConfiguration(const Cell& c, const Cell& root, Pose* pose) {
+  if (c.arc) {
+    const double phi = c.phi_lo + 0.5 * c.phi_width;
+    const Eigen::Vector2d p = c.target + c.disk_radius * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    *pose = {p.x(), p.y(), phi + 0.5 * kPi + c.beta_lo + 0.5 * c.beta_width};
+    return true;
+  }
   if (!c.footprint && (c.center - root.center).norm() > root.radius * (1.0 + 1e-12)) return false;
   *pose = {c.center.x(), c.center.y(), c.heading_lo + 0.5 * c.heading_width};
   return true;
@@ -375,7 +431,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
   if (options.max_splits <= 0) return root.lb;
   // Plain cells: only the displacement matters (header, 1), so all position freedom goes to
   // one end, a disk of radius r0 + r1, and the search splits that one disk.
-  const auto plain = [rho](const Cell& c) { return !c.footprint && !OwnCircles(c, rho); };
+  const auto plain = [rho](const Cell& c) { return !c.footprint && !c.arc && !OwnCircles(c, rho); };
   if (plain(from) && plain(to)) {
     root.to.radius += root.from.radius;
     root.from.radius = 0.0;
@@ -407,7 +463,7 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
     const Eigen::Vector2d d = box.to.center - box.from.center;
     for (const Cell& part : SplitCell(cut, heading, std::atan2(d.y(), d.x()), rho)) {
       // A covering disk that misses the cell holds no configuration of it.
-      if (!part.footprint && (part.center - cut_root.center).norm() - part.radius > cut_root.radius) continue;
+      if (!part.footprint && !part.arc && (part.center - cut_root.center).norm() - part.radius > cut_root.radius) continue;
       CellPair child = box;
       (at_from ? child.from : child.to) = part;
       // A subset's least length is no lower.

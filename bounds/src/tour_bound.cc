@@ -18,8 +18,10 @@ void TourBoundOptions::Declare(OptionSet& set) {
   set.Add("arc_pieces", &arc_pieces, "pieces of a disk's circle in the first partition", 1, 4096);
   set.Add("edge_pieces", &edge_pieces, "pieces of each footprint edge in the first partition", 1,
           4096);
+  set.Add("beta_pieces", &beta_pieces,
+          "beta intervals (heading into a disk) per arc piece in the first partition", 1, 4096);
   set.Add("heading_pieces", &heading_pieces,
-          "heading intervals per boundary piece in the first partition", 1, 4096);
+          "heading intervals per footprint piece in the first partition", 1, 4096);
   set.Add("gap_tolerance", &gap_tolerance, "stop once upper / lower - 1 is at most this", 0.0,
           1.0);
   set.Add("max_rounds", &max_rounds,
@@ -48,6 +50,13 @@ constexpr int64_t kDpMaxStates = int64_t{1} << 24;
 // A free start's per-cell runs skip states this fraction above the best tour so far, so that
 // each run leaves its cell a bound that later rounds can skip it by.
 constexpr double kFirstMargin = 0.01;
+// A disk cell's arc is split before its beta interval until the arc moves the cell's circle
+// centres this many times less than beta does. Each edge's branch and bound splits beta
+// itself, so a relaxed tour's edges are close to their cells' least lengths with beta wide;
+// what is left is that the edges into and out of a cell may take different betas, which only
+// splitting beta closes. Measured on DTSPN instances (6 and 8 regions, 20 s): 1 gave 0.926 and
+// 0.869 of the reference lower bound, 10 gave 0.939 and 0.921, 30 gave 0.942 and 0.928.
+constexpr double kArcFirst = 30.0;
 
 // One target's sensing set: a disk of positions (any heading) or a footprint seen from the
 // target.
@@ -62,7 +71,9 @@ struct Piece {
   int set = -1;     // -1: the start pose
   int edge = -1;    // footprint edge, -1 for a disk
   double u0 = 0.0, u1 = 0.0;  // disk: circle angles; footprint: parameter along the edge
-  double h0 = 0.0, h1 = 0.0;  // headings
+  // Footprint: headings; disk: beta in [0, pi], the heading less the circle angle and pi/2
+  // (ArcCell: into the disk or along it).
+  double h0 = 0.0, h1 = 0.0;
   int parent = -1;
   bool alive = true;
   // A free start's first set: no relaxed tour starting at this cell is shorter (SolveByDp).
@@ -150,9 +161,9 @@ class Relaxation {
     if (live_cells() + 1 > options_.max_cells) return false;
     const Piece parent = pieces_[index];
     const SensingSet& set = sets_[parent.set];
-    // Split the parameter that widens the cell more: a heading interval w moves a disk cell's
-    // circle centres by up to rho w / 2 and a footprint cell's by up to |b -+ rho e_y| w / 2
-    // (CellGeometry), a boundary piece by half its length.
+    // Split the parameter that widens the cell more: a beta interval w moves a disk cell's
+    // circle centres by up to rho w / 2 and a heading interval w a footprint cell's by up to
+    // |b -+ rho e_y| w / 2 (CellGeometry), a boundary piece by half its length.
     double heading_len = rho_ * (parent.h1 - parent.h0);
     if (set.disk_radius == 0.0) {
       const auto& v = scenario_.sensor.vertices();
@@ -163,7 +174,11 @@ class Relaxation {
     }
     double boundary_len;
     if (set.disk_radius > 0.0) {
-      boundary_len = set.disk_radius * (parent.u1 - parent.u0);
+      // An arc of angle w moves the circle centres by up to max(r, |a(beta_m)|) w / 2
+      // (ArcCell), weighted kArcFirst times: each edge's branch and bound splits beta itself.
+      const double beta = 0.5 * (parent.h0 + parent.h1), r = set.disk_radius;
+      boundary_len = kArcFirst * (parent.u1 - parent.u0) *
+                     std::max(r, std::hypot(r + rho_ * std::abs(std::cos(beta)), rho_ * std::sin(beta)));
     } else {
       const auto& v = scenario_.sensor.vertices();
       boundary_len = (v[(parent.edge + 1) % v.size()] - v[parent.edge]).norm() * (parent.u1 - parent.u0);
@@ -176,15 +191,7 @@ class Relaxation {
       a.u1 = b.u0 = 0.5 * (parent.u0 + parent.u1);
     }
     pieces_[index].alive = false;
-    for (Piece* c : {&a, &b}) {
-      if (set.disk_radius > 0.0) {
-        // Entry headings of the child's arc: into the disk or along it.
-        c->h0 = std::max(c->h0, c->u0 + 0.5 * kPi);
-        c->h1 = std::min(c->h1, c->u1 + 1.5 * kPi);
-        if (c->h0 > c->h1) continue;  // no entry configuration
-      }
-      children->push_back(AddPiece(*c));
-    }
+    for (const Piece& c : {a, b}) children->push_back(AddPiece(c));
     return true;
   }
 
@@ -229,14 +236,16 @@ class Relaxation {
   // piece) with an admissible completion bound: every set still to visit is entered once, by
   // an edge no shorter than its least incoming one, and a closed tour's last edge enters the
   // start (or the first set).
-  Solution Solve(const Clock::time_point& deadline, double upper) const;
+  // `guess`: a value the optimum is likely no lower than (the last round's bound), only to
+  // skip states early (SolveByDp).
+  Solution Solve(const Clock::time_point& deadline, double upper, double guess) const;
 
  private:
   // The same optimum by dynamic programming over (visited sets, last cell) in arrays, for few
   // sets (Held and Karp); a free start runs it once per cell of the set it starts from.
   Solution SolveByDp(const std::vector<std::vector<int>>& members,
                      const std::vector<double>& in_min, double in_start, int first_set,
-                     const Clock::time_point& deadline, double upper) const;
+                     const Clock::time_point& deadline, double upper, double guess) const;
 
  public:
 
@@ -278,20 +287,17 @@ class Relaxation {
 
   void InitialPieces(int k, double ref) {
     const SensingSet& set = sets_[k];
-    const int nh = options_.heading_pieces;
     if (set.disk_radius > 0.0) {
-      const int na = options_.arc_pieces;
+      const int na = options_.arc_pieces, nh = options_.beta_pieces;
       for (int a = 0; a < na; ++a) {
-        const double u0 = ref + kTwoPi * a / na, u1 = ref + kTwoPi * (a + 1) / na;
-        // Entry headings: within pi/2 of the inward normal at some point of the arc.
-        const double lo = u0 + 0.5 * kPi, hi = u1 + 1.5 * kPi;
+        // Entry headings: within pi/2 of the inward normal, beta in [0, pi] (ArcCell).
         for (int h = 0; h < nh; ++h) {
           Piece p;
           p.set = k;
-          p.u0 = u0;
-          p.u1 = u1;
-          p.h0 = lo + (hi - lo) * h / nh;
-          p.h1 = lo + (hi - lo) * (h + 1) / nh;
+          p.u0 = ref + kTwoPi * a / na;
+          p.u1 = ref + kTwoPi * (a + 1) / na;
+          p.h0 = kPi * h / nh;
+          p.h1 = kPi * (h + 1) / nh;
           AddPiece(p);
         }
       }
@@ -300,7 +306,7 @@ class Relaxation {
     const auto& v = scenario_.sensor.vertices();
     const auto& normals = scenario_.sensor.normals();
     const int edges = static_cast<int>(v.size());
-    const int ne = options_.edge_pieces;
+    const int ne = options_.edge_pieces, nh = options_.heading_pieces;
     for (int e = 0; e < edges; ++e) {
       // In the body frame a fixed target moves at db/ds = (-1 + u b_y, -u b_x) with turn rate
       // |u| <= 1/rho, so it crosses edge e (outward normal n) inward, db/ds . n < 0, only where
@@ -326,32 +332,15 @@ class Relaxation {
     }
   }
 
-  // The disk of positions and the heading interval of a piece.
-  //  * Disk of radius r about t, arc of half-angle h <= pi/2 about angle m: inside the disk of
-  //    centre t + r cos(h) u(m) and radius r sin(h) (the chord's disk), else the whole disk.
-  //  * Footprint: FootprintCell (edge_bound.h).
+  // The cell of a piece: ArcCell or FootprintCell (edge_bound.h).
   Cell CellGeometry(const Piece& p) const {
     const SensingSet& set = sets_[p.set];
-    Cell c;
-    c.heading_lo = p.h0;
-    c.heading_width = std::min(p.h1 - p.h0, kTwoPi);
-    if (set.disk_radius > 0.0) {
-      const double h = 0.5 * (p.u1 - p.u0), m = 0.5 * (p.u0 + p.u1);
-      if (h <= 0.5 * kPi) {
-        c.center = set.t + set.disk_radius * std::cos(h) * Eigen::Vector2d(std::cos(m), std::sin(m));
-        c.radius = set.disk_radius * std::sin(h);
-      } else {
-        c.center = set.t;
-        c.radius = set.disk_radius;
-      }
-    } else {
-      const auto& v = scenario_.sensor.vertices();
-      const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
-      return FootprintCell(set.t, a + p.u0 * (b - a), a + p.u1 * (b - a), p.h0,
-                           c.heading_width, rho_);
-    }
-    c.radius *= 1.0 + 1e-12;
-    return c;
+    if (set.disk_radius > 0.0)
+      return ArcCell(set.t, set.disk_radius, p.u0, p.u1 - p.u0, p.h0, p.h1 - p.h0, rho_);
+    const auto& v = scenario_.sensor.vertices();
+    const Eigen::Vector2d a = v[p.edge], b = v[(p.edge + 1) % v.size()];
+    return FootprintCell(set.t, a + p.u0 * (b - a), a + p.u1 * (b - a), p.h0,
+                         std::min(p.h1 - p.h0, kTwoPi), rho_);
   }
 
   const Scenario& scenario_;
@@ -366,14 +355,37 @@ class Relaxation {
   int start_ = -1;
 };
 
+// The programme's path ending at state (mask, c), in the renumbered cells: each state's
+// predecessor is a state of the mask without c's set whose cost plus the edge is the state's
+// cost exactly (the sum that set it), back to a state of one set (the first).
+std::vector<int> Backtrack(const std::vector<double>& cost, const std::vector<double>& w,
+                           const std::vector<int>& set_of, int n, uint32_t mask, int c) {
+  std::vector<int> path{c};
+  while (mask & (mask - 1)) {
+    const double g = cost[static_cast<size_t>(mask) * n + c];
+    const uint32_t prev = mask & ~(1u << set_of[c]);
+    int found = -1;
+    for (int d = 0; d < n && found < 0; ++d)
+      if ((prev >> set_of[d] & 1) && cost[static_cast<size_t>(prev) * n + d] + w[static_cast<size_t>(d) * n + c] == g)
+        found = d;
+    if (found < 0) break;
+    path.push_back(found);
+    mask = prev;
+    c = found;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& members,
                                            const std::vector<double>& in_min, double in_start,
                                            int first_set, const Clock::time_point& deadline,
-                                           double upper) const {
+                                           double upper, double guess) const {
   Solution sol;
   const int m = sets();
   const bool closed = scenario_.closed();
-  // Live cells renumbered 0..n-1, grouped by set.
+  // Live cells renumbered 0..n-1, grouped by set, and their edges in one dense matrix (rows
+  // read contiguously by the inner loop).
   std::vector<int> cells, set_of, begin(m + 1, 0);
   for (int k = 0; k < m; ++k) {
     begin[k] = static_cast<int>(cells.size());
@@ -384,109 +396,158 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   }
   begin[m] = static_cast<int>(cells.size());
   const int n = static_cast<int>(cells.size());
+  std::vector<double> w(static_cast<size_t>(n) * n);
+  for (int c = 0; c < n; ++c)
+    for (int d = 0; d < n; ++d) w[static_cast<size_t>(c) * n + d] = weights_[cells[c]][cells[d]];
   const uint32_t full = (1u << m) - 1;
-  // Completion bound of a mask: every unvisited set is entered once, and a closed tour's last
-  // edge enters the start (or the first set); used to skip states that cannot beat the best.
-  std::vector<double> rest(size_t{1} << m, 0.0);
-  for (uint32_t mask = 0; mask <= full; ++mask) {
-    double h = closed ? (first_set >= 0 ? in_min[first_set] : in_start) : 0.0;
-    for (int k = 0; k < m; ++k)
-      if (!(mask >> k & 1)) h += in_min[k];
-    rest[mask] = h;
-  }
+  // Completion bound of a state (mask, last set s), consistent and admissible: the rest of
+  // the path enters every unvisited set k once, from s or another unvisited set, so by an edge
+  // at least pair[j][k] (the least edge from set j to set k) for some such j; a closed tour's
+  // last edge enters the start (or, with a free start, the run's first cell: added per run)
+  // from an unvisited set, or from s when none is left. Moving on to a set k removes k from
+  // the sources of the others (their minima only rise), and the edge taken is at least the
+  // term it removes, so g + bound never falls along a path. Used to skip states that cannot
+  // beat the best.
+  std::vector<double> pair(static_cast<size_t>(m) * m, kInf);
+  for (int c = 0; c < n; ++c)
+    for (int d = 0; d < n; ++d) {
+      double& v = pair[static_cast<size_t>(set_of[c]) * m + set_of[d]];
+      v = std::min(v, w[static_cast<size_t>(c) * n + d]);
+    }
+  std::vector<double> rest((size_t{1} << m) * m, 0.0);
+  for (uint32_t mask = 1; mask <= full; ++mask)
+    for (int s = 0; s < m; ++s) {
+      if (!(mask >> s & 1)) continue;
+      double h = 0.0;
+      for (int k = 0; k < m; ++k) {
+        if (mask >> k & 1) continue;
+        double least = pair[static_cast<size_t>(s) * m + k];
+        for (int j = 0; j < m; ++j)
+          if (!(mask >> j & 1) && j != k) least = std::min(least, pair[static_cast<size_t>(j) * m + k]);
+        h += least;
+      }
+      rest[static_cast<size_t>(mask) * m + s] = h;
+    }
+  // The least edge from each set into the start (given start, closed) or into a run's first
+  // cell, and the closing term of a state from it.
+  std::vector<double> close_from(m, 0.0);
+  std::vector<double> close_of((size_t{1} << m) * m, 0.0);
+  const auto set_closing = [&](const auto& edge_into) {
+    if (!closed) return;
+    std::fill(close_from.begin(), close_from.end(), kInf);
+    for (int c = 0; c < n; ++c) close_from[set_of[c]] = std::min(close_from[set_of[c]], edge_into(c));
+    for (uint32_t mask = 1; mask <= full; ++mask)
+      for (int s = 0; s < m; ++s) {
+        double least = mask == full ? close_from[s] : kInf;
+        for (int j = 0; j < m; ++j)
+          if (!(mask >> j & 1)) least = std::min(least, close_from[j]);
+        close_of[static_cast<size_t>(mask) * m + s] = least;
+      }
+  };
+  if (first_set < 0) set_closing([&](int c) { return weights_[cells[c]][start_]; });
+  // Where a search stops early, what its first states are known to need: every set but the
+  // first is still entered, by at least its least incoming edge (and the start's, closed).
+  double opening = closed && first_set < 0 ? in_start : 0.0;
+  for (int k = 0; k < m; ++k)
+    if (k != first_set) opening += in_min[k];
   std::vector<double> cost(static_cast<size_t>(n) << m);
-  std::vector<int> from(static_cast<size_t>(n) << m);
   auto at = [n](uint32_t mask, int c) { return (static_cast<size_t>(mask) * n) + c; };
   double best = kInf;
   std::vector<int> best_tour;
   // With a given start, through[c]: least g + rest over the states that end at cell c: no
   // relaxed tour through c is shorter. States are skipped only at g + rest >= max(best, upper)
-  // (rest is consistent: an edge into set k is at least in_min[k]), so a cell whose through
-  // value is below the upper bound has it exactly, and one at or above it has every tour
-  // through it at or above the upper bound.
+  // (the completion bound is consistent), so a cell whose through value is below the upper
+  // bound has it exactly, and one at or above it has every tour through it at or above the
+  // upper bound.
   const bool prune = std::isfinite(upper) && first_set < 0;
   std::vector<double> through(n, kInf);
   // A free start runs the programme once per cell of its first set, in the order of their
-  // first_lb; a cell whose first_lb is at least the best tour so far holds no shorter tour, nor
-  // do the cells after it. Each run skips states at g + rest >= (1 + kFirstMargin) best, so every
-  // tour from its cell is at least min(the best it found, that threshold at its end: the
-  // threshold only falls), the cell's new first_lb, which holds for its children (a child's
-  // tours are no shorter than its parent's).
+  // first_lb; a cell whose first_lb is at least the best tour so far holds no shorter tour.
+  // Each run skips states at g + rest >= T, T = (1 + kFirstMargin) best
+  // capped by `ceiling`, so every tour from its cell is at least min(the best it found, T at its
+  // end: T only falls), the cell's new first_lb, which holds for its children (a child's tours
+  // are no shorter than its parent's). The ceiling starts a margin above `guess` (the relaxed
+  // optimum is likely no lower than the last round's), so that even the first runs skip
+  // states; should no run find a tour below it, every first cell's tours are at least the
+  // ceiling (kept as first_lb), and the runs are repeated with a ceiling twice as far above.
   std::vector<int> firsts =
       first_set >= 0 ? std::vector<int>(members[first_set].begin(), members[first_set].end())
                      : std::vector<int>{start_};
   std::stable_sort(firsts.begin(), firsts.end(),
                    [this](int x, int y) { return pieces_[x].first_lb < pieces_[y].first_lb; });
-  const auto threshold = [&] { return prune ? std::max(best, upper) : best * (1.0 + kFirstMargin); };
-  for (const int first : firsts) {
-    if (first_set >= 0 && !(pieces_[first].first_lb < best)) break;
-    if (Clock::now() > deadline) {
-      sol.stopped_by_time = true;
-      break;
-    }
-    double run_best = kInf;
-    std::fill(cost.begin(), cost.end(), kInf);
-    uint32_t first_mask = 0;
-    if (first_set >= 0) {
-      first_mask = 1u << first_set;
-      const int c = static_cast<int>(std::find(cells.begin(), cells.end(), first) - cells.begin());
-      cost[at(first_mask, c)] = 0.0;
-      from[at(first_mask, c)] = -1;
-    } else {
-      for (int c = 0; c < n; ++c) {
-        cost[at(1u << set_of[c], c)] = weights_[start_][cells[c]];
-        from[at(1u << set_of[c], c)] = -1;
+  double ceiling = first_set >= 0 && guess > 0.0 && std::isfinite(guess) ? guess * (1.0 + 2.0 * kFirstMargin) : kInf;
+  std::unordered_map<int, double> first_lb;  // this call's new first_lb per first cell
+  const auto lb_of = [&](int f) {
+    const auto it = first_lb.find(f);
+    return std::max(pieces_[f].first_lb, it == first_lb.end() ? 0.0 : it->second);
+  };
+  const auto threshold = [&] {
+    return prune ? std::max(best, upper) : std::min(best * (1.0 + kFirstMargin), ceiling);
+  };
+  for (double margin = 2.0 * kFirstMargin;; margin *= 2.0) {
+    for (const int first : firsts) {
+      if (first_set >= 0 && !(lb_of(first) < std::min(best, ceiling))) continue;
+      if (Clock::now() > deadline) {
+        sol.stopped_by_time = true;
+        break;
       }
-      first_mask = 0;
-    }
-    for (uint32_t mask = 1; mask <= full; ++mask) {
-      if ((mask & first_mask) != first_mask) continue;
-      for (int c = 0; c < n; ++c) {
-        if (!(mask >> set_of[c] & 1)) continue;
-        const double g = cost[at(mask, c)];
-        if (!(g + rest[mask] < threshold())) continue;
-        if (prune) through[c] = std::min(through[c], g + rest[mask]);
-        const int pc = cells[c];
-        if (mask == full) {
-          const double total = g + (closed ? weights_[pc][first_set >= 0 ? first : start_] : 0.0);
-          run_best = std::min(run_best, total);
-          if (total < best) {
-            best = total;
-            best_tour.clear();
-            uint32_t mm = mask;
-            for (int k = c; k >= 0;) {
-              best_tour.push_back(cells[k]);
-              const int prev = from[at(mm, k)];
-              mm &= ~(1u << set_of[k]);
-              k = prev;
+      double run_best = kInf;
+      std::fill(cost.begin(), cost.end(), kInf);
+      uint32_t first_mask = 0;
+      int fc = -1;
+      if (first_set >= 0) {
+        first_mask = 1u << first_set;
+        fc = static_cast<int>(std::find(cells.begin(), cells.end(), first) - cells.begin());
+        cost[at(first_mask, fc)] = 0.0;
+        set_closing([&](int c) { return w[static_cast<size_t>(c) * n + fc]; });
+      } else {
+        for (int c = 0; c < n; ++c) cost[at(1u << set_of[c], c)] = weights_[start_][cells[c]];
+      }
+      for (uint32_t mask = 1; mask <= full; ++mask) {
+        if ((mask & first_mask) != first_mask) continue;
+        for (int c = 0; c < n; ++c) {
+          if (!(mask >> set_of[c] & 1)) continue;
+          const double g = cost[at(mask, c)];
+          const size_t state = static_cast<size_t>(mask) * m + set_of[c];
+          const double h = rest[state] + close_of[state];
+          if (!(g + h < threshold())) continue;
+          if (prune) through[c] = std::min(through[c], g + h);
+          if (mask == full) {
+            const double total =
+                g + (closed ? (first_set >= 0 ? w[static_cast<size_t>(c) * n + fc] : weights_[cells[c]][start_]) : 0.0);
+            run_best = std::min(run_best, total);
+            if (total < best) {
+              best = total;
+              best_tour = Backtrack(cost, w, set_of, n, mask, c);
+              for (int& k : best_tour) k = cells[k];
             }
-            std::reverse(best_tour.begin(), best_tour.end());
+            continue;
           }
-          continue;
-        }
-        const double* row = weights_[pc].data();
-        for (int k = 0; k < m; ++k) {
-          if (mask >> k & 1) continue;
-          const uint32_t next = mask | (1u << k);
-          for (int d = begin[k]; d < begin[k + 1]; ++d) {
-            const double v = g + row[cells[d]];
-            double& slot = cost[at(next, d)];
-            if (v < slot) {
-              slot = v;
-              from[at(next, d)] = c;
-            }
+          const double* row = w.data() + static_cast<size_t>(c) * n;
+          for (int k = 0; k < m; ++k) {
+            if (mask >> k & 1) continue;
+            double* slot = cost.data() + at(mask | (1u << k), 0);
+            for (int d = begin[k]; d < begin[k + 1]; ++d) slot[d] = std::min(slot[d], g + row[d]);
           }
         }
       }
+      if (first_set >= 0) first_lb[first] = std::max(lb_of(first), std::min(run_best, threshold()));
     }
-    if (first_set >= 0) sol.first_lb.emplace_back(first, std::min(run_best, threshold()));
+    if (sol.stopped_by_time || std::isfinite(best) || !std::isfinite(ceiling)) break;
+    ceiling = guess * (1.0 + 2.0 * margin);
+    if (margin > 1.0) ceiling = kInf;
   }
+  for (const auto& [f, lb] : first_lb) sol.first_lb.emplace_back(f, lb);
   if (sol.stopped_by_time) {
     // Some first cells were not searched: the least completion bound over them is what is
-    // known (their tours are at least their in_min sum).
-    sol.lower = std::min(best, rest[first_set >= 0 ? (1u << first_set) : 0u]);
+    // known (their tours are at least their in_min sum, and at least their first_lb).
+    double least = best;
+    for (const int f : firsts) least = std::min(least, std::max(lb_of(f), opening));
+    sol.lower = least;
   } else {
-    sol.lower = best;
+    // Every first cell's tours are at least min(best, ceiling) (a tour found may close above
+    // the ceiling, its runs having skipped nothing below it).
+    sol.lower = std::min(best, ceiling);
     sol.complete = true;
     if (prune)
       for (int c = 0; c < n; ++c)
@@ -496,7 +557,8 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   return sol;
 }
 
-Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double upper) const {
+Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double upper,
+                                       double guess) const {
   Solution sol;
   const int m = sets();
   if (m == 0) {
@@ -530,7 +592,7 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
   if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates)
-    return SolveByDp(members, in_min, in_start, first_set, deadline, upper);
+    return SolveByDp(members, in_min, in_start, first_set, deadline, upper, guess);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
 
   struct Node {
@@ -665,7 +727,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
     relax.ComputeEdges();
-    const auto sol = relax.Solve(deadline, upper_bound);
+    const auto sol = relax.Solve(deadline, upper_bound, out.lower_bound);
     // Cells dropped earlier held no tour below the upper bound, a path's length (header).
     const double lower = std::min({sol.lower, relax.cap(), upper_bound});
     if (lower > out.lower_bound || out.progress.empty()) {

@@ -312,6 +312,104 @@ TEST(EdgeBound, FootprintCellsNeverAboveTheSampledMinimumOfTheirConfigurations) 
   EXPECT_GT(raised, 50);  // and they do raise it, often
 }
 
+// A random arc cell of a disk within 3 turn radii: the disk's radius from 0.25 to 2 turn radii,
+// an arc of up to `max_width` radians, a beta interval of up to `max_width` inside [0, pi].
+struct ArcPiece {
+  Eigen::Vector2d t;
+  double radius, phi_lo, phi_width, beta_lo, beta_width;
+  Cell Geometry(double rho) const {
+    return ArcCell(t, radius, phi_lo, phi_width, beta_lo, beta_width, rho);
+  }
+  // Configurations on a grid of the arc and the beta interval, both ends included.
+  std::vector<Pose> Samples(int along, int headings) const {
+    std::vector<Pose> out;
+    for (int i = 0; i < along; ++i)
+      for (int h = 0; h < headings; ++h) {
+        const double phi = phi_lo + phi_width * (along == 1 ? 0.5 : double(i) / (along - 1));
+        const double beta = beta_lo + beta_width * (headings == 1 ? 0.5 : double(h) / (headings - 1));
+        const Eigen::Vector2d p = t + radius * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+        out.push_back({p.x(), p.y(), phi + 0.5 * kPi + beta});
+      }
+    return out;
+  }
+};
+
+ArcPiece RandomArcPiece(std::mt19937_64& rng, double rho, double max_width) {
+  std::uniform_real_distribution<double> pos(-3.0 * rho, 3.0 * rho), unit(0.0, 1.0),
+      ang(-kPi, kPi);
+  ArcPiece a;
+  a.t = {pos(rng), pos(rng)};
+  a.radius = rho * (0.25 + 1.75 * unit(rng));
+  a.phi_lo = ang(rng);
+  a.phi_width = max_width * unit(rng);
+  a.beta_width = std::min(kPi, max_width * unit(rng));
+  a.beta_lo = (kPi - a.beta_width) * unit(rng);
+  return a;
+}
+
+TEST(EdgeBound, ArcCellHoldsItsPositionsHeadingsAndTurningCircleCentres) {
+  // Oracle: the configurations themselves, against the disks and interval ArcCell claims.
+  std::mt19937_64 rng(31);
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 500; ++i) {
+      const ArcPiece a = RandomArcPiece(rng, rho, i % 5 == 0 ? 6.0 : 1.5);
+      const Cell c = a.Geometry(rho);
+      ASSERT_EQ(c.circles_rho, rho);
+      for (const Pose& q : a.Samples(9, 17)) {
+        const Eigen::Vector2d n(-std::sin(q.heading), std::cos(q.heading));
+        const double slack = 1e-9 * rho;
+        ASSERT_LE((q.position() - c.center).norm(), c.radius + slack) << i;
+        ASSERT_LE((q.position() + rho * n - c.left_center).norm(), c.left_radius + slack) << i;
+        ASSERT_LE((q.position() - rho * n - c.right_center).norm(), c.right_radius + slack) << i;
+        if (c.heading_width >= kTwoPi) continue;  // any heading
+        const double into = q.heading - c.heading_lo;
+        ASSERT_GE(into, -1e-12) << i;
+        ASSERT_LE(into, c.heading_width + 1e-12) << i;
+      }
+    }
+  }
+}
+
+TEST(EdgeBound, ArcCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
+  // Oracle: the least exact Dubins length over a grid of the two cells' own configurations
+  // (their circle disks and the splitting in arc angle and beta are checked against
+  // configurations that really belong to the cells). Cells start from a point, an arc cell of a
+  // disk close by (overlapping disks), or of a disk anywhere.
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int raised = 0;
+  for (const double rho : {1.0, 1700.0}) {
+    for (int i = 0; i < 250; ++i) {
+      const double max_width = i % 3 == 0 ? 0.2 : (i % 3 == 1 ? 0.8 : 3.0);
+      const ArcPiece pb = RandomArcPiece(rng, rho, max_width);
+      ArcPiece pa = RandomArcPiece(rng, rho, max_width);
+      if (i % 4 == 1) pa.t = pb.t + 0.5 * rho * Eigen::Vector2d(unit(rng), unit(rng));
+      std::vector<Pose> from = pa.Samples(9, 9);
+      Cell a = pa.Geometry(rho);
+      if (i % 4 == 0) {  // a point start
+        from = {from[unit(rng) < 0.5 ? 0 : from.size() / 2]};
+        a = Cell{from[0].position(), 0.0, from[0].heading, 0.0};
+      }
+      const Cell b = pb.Geometry(rho);
+      double sampled = std::numeric_limits<double>::infinity();
+      for (const Pose& p : from)
+        for (const Pose& q : pb.Samples(9, 9))
+          sampled = std::min(sampled, DubinsShortestLength(p, q, rho));
+      const double interval = IntervalLowerBound(a, b, rho);
+      const double lb = EdgeLowerBound(a, b, rho);
+      ASSERT_LE(interval, sampled + 1e-9 * rho) << i << " rho " << rho;
+      ASSERT_LE(lb, sampled + 1e-9 * rho) << i << " rho " << rho;
+      Cell plain_a = a, plain_b = b;
+      plain_a.circles_rho = plain_b.circles_rho = 0.0;
+      plain_a.arc = plain_b.arc = false;
+      const double plain = IntervalLowerBound(plain_a, plain_b, rho);
+      ASSERT_GE(interval, plain - 1e-12 * rho) << i;
+      if (interval > plain + 1e-3 * rho) ++raised;
+    }
+  }
+  EXPECT_GT(raised, 20);  // the circle disks raise it often
+}
+
 TEST(EdgeBound, InvariantUnderScaleTranslationAndRotation) {
   std::mt19937_64 rng(17);
   for (int i = 0; i < 200; ++i) {

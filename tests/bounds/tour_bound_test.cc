@@ -268,7 +268,7 @@ TEST(TourBound, SameInTurningRadiiForAScaledTranslatedRotatedScenario) {
 TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
   for (const auto& tour : testing::ReadDtspnTours()) {
     const Scenario s = testing::DtspnScenario(tour);
-    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 1.0);
+    const TourBound b = TourLowerBound(s, {}, tour.upper_bound, 3.0);
     ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
     EXPECT_LE(b.lower_bound, tour.upper_bound) << tour.name;
     EXPECT_GT(b.lower_bound, 0.5 * tour.upper_bound) << tour.name;

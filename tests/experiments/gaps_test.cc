@@ -349,7 +349,7 @@ TEST_F(Gaps, BadBoundSectionsNameTheField) {
   const ExperimentConfig c = Parse(j);
   EXPECT_TRUE(c.bound.enabled);
   EXPECT_EQ(c.bound.time_limit_s, 60.0);
-  EXPECT_EQ(json::parse(c.bound.all_options)["arc_pieces"], 4);
+  EXPECT_EQ(json::parse(c.bound.all_options)["arc_pieces"], 2);
 }
 
 }  // namespace

@@ -39,7 +39,8 @@
 //  4. Every path is also at least as long as the straight distance: min |d| = |c1 - c0| - r.
 //  5. Branch and bound splits the pair into boxes, each a pair of sub-cells whose union covers
 //     it: a heading interval in halves; a footprint cell's segment in halves (the sub-cells are
-//     FootprintCell of the parts, so each box keeps the coupling of position and heading); a
+//     FootprintCell of the parts, so each box keeps the coupling of position and heading); an
+//     arc cell's arc angles or its beta interval in halves (ArcCell of the parts); a
 //     plain cell's disk into seven disks of half its radius, which cover it (for two plain
 //     cells all position freedom is first moved to one end, a disk of radius r0 + r1, by step
 //     1). It returns the least bound over the boxes left, never more than the best exact
@@ -53,7 +54,10 @@
 //     the cell pair, so the same disks hold for it. Where position and heading are coupled
 //     (a footprint's cell: p = t - R(theta) b, so p +- rho n(theta) = t - R(theta) (b -+ rho e_y),
 //     bounded like p itself with the body point moved sideways by rho; tour_bound.h) these
-//     disks are much smaller than step 3's, which treats p and theta as independent.
+//     disks are much smaller than step 3's, which treats p and theta as independent. A disk's
+//     arc cell (ArcCell: p = t + R u(phi), theta = phi + pi/2 + beta) is coupled the same way:
+//     n(theta) = -u(phi + beta), so p +- rho n(theta) = t + R(phi) (R e_x -+ rho u(beta)), a
+//     body point moved along a circle of radius rho by beta, turned by phi.
 // As boxes shrink the interval bounds converge to the exact lengths: a cell of zero radius and
 // zero heading widths gives the point-to-point Dubins length (dubins::DubinsShortestLength) up
 // to the 1e-9 widening.
@@ -84,6 +88,11 @@ struct Cell {
   bool footprint = false;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
   Eigen::Vector2d b0 = Eigen::Vector2d::Zero(), b1 = Eigen::Vector2d::Zero();
+  /// Set by ArcCell, whose arguments these are (with `target` the disk's centre): the branch
+  /// and bound then splits the arc angles and the beta interval.
+  bool arc = false;
+  double disk_radius = 0.0;
+  double phi_lo = 0.0, phi_width = 0.0, beta_lo = 0.0, beta_width = 0.0;
 };
 
 /// The configurations that put `target` at a body point of the segment [b0, b1] (body frame:
@@ -98,6 +107,23 @@ struct Cell {
 Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
                    const Eigen::Vector2d& b1, double heading_lo, double heading_width,
                    double rho);
+
+/// The configurations on the circle of centre `t` and radius `radius` at angles phi in
+/// [phi_lo, phi_lo + phi_width] (position t + radius u(phi), u(phi) = (cos phi, sin phi)) with
+/// heading theta = phi + pi/2 + beta, beta in [beta_lo, beta_lo + beta_width] (beta in [0, pi]
+/// points into the disk or along it): a disk's arc cell. The position disk is the arc's chord
+/// disk (centre t + radius cos(h) u(phi_m), radius radius sin(h), h = phi_width / 2 <= pi/2; the
+/// whole disk beyond), the heading interval [phi_lo + pi/2 + beta_lo, + phi_width + beta_width].
+/// With n(theta) = -u(phi + beta) the turning circles' centres are
+///   p +- rho n(theta) = t + R(phi) a,  a = radius e_x -+ rho u(beta),
+/// and for the middle angles phi_m, beta_m (|beta - beta_m| <= beta_width / 2, likewise phi)
+///   |R(phi) a(beta) - R(phi_m) a(beta_m)| <= |R(phi) (a(beta) - a(beta_m))|
+///                                            + |(R(phi) - R(phi_m)) a(beta_m)|
+///                                         <= 2 rho sin(min(beta_width / 4, pi / 2))
+///                                            + 2 sin(min(phi_width / 4, pi / 2)) |a(beta_m)|,
+/// the circle disks (header, 6) for turn radius `rho`. Radii are widened by 1e-12 relative.
+Cell ArcCell(const Eigen::Vector2d& t, double radius, double phi_lo, double phi_width,
+             double beta_lo, double beta_width, double rho);
 
 struct EdgeBoundOptions {
   /// Branch and bound stops once the bound is within this of the best path found, in turning

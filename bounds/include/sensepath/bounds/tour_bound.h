@@ -33,15 +33,18 @@
 // finitely many edges) before refinement splits its cells; a child cell's edges keep at least
 // their parent's bound, so the bound never decreases.
 // For a free start the relaxed tour is solved once per cell f of one set (the tour's first),
-// each run skipping states at g + h >= T, T a margin above the best tour so far (h the
-// admissible completion): every tour from f is then at least min(the best found from f, T at the
-// run's end), since T only falls. That value stays a bound on every tour from f, and from its
+// each run skipping states at g + h >= T, T a margin above the best tour so far and at most a
+// ceiling C a margin above the last round's bound (h the admissible completion): every tour
+// from f is then at least min(the best found from f, T at the run's end), since T only falls,
+// and the relaxed optimum at least min(best found, C) (runs that find nothing below C are
+// repeated with C higher). That value stays a bound on every tour from f, and from its
 // children, in later rounds (edges only rise, cells only shrink), so a later round skips the
 // cells whose bound is at least its best tour so far: the relaxed optimum is unchanged.
 // With an upper bound U, the length of a path that senses every target, the bound is
 // min(relaxed optimum, U), and with a given start cells are also dropped when every relaxed
 // tour through them is at least U (the dynamic programme's least cost of reaching the cell plus
-// an admissible completion, each unvisited set entered by its least incoming edge). Valid: take an
+// an admissible, consistent completion: each unvisited set entered by its least edge from the
+// last set or another unvisited one). Valid: take an
 // optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
 // most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
 // Either way the bound is at most |P|; it never decreases, since dropping cells only removes
@@ -60,9 +63,10 @@
 namespace sensepath::bounds {
 
 struct TourBoundOptions {
-  int arc_pieces = 4;       ///< pieces of a disk's circle in the first partition
+  int arc_pieces = 2;       ///< pieces of a disk's circle in the first partition
+  int beta_pieces = 2;      ///< beta intervals (ArcCell) per arc piece in the first partition
   int edge_pieces = 1;      ///< pieces of each footprint edge in the first partition
-  int heading_pieces = 4;   ///< heading intervals per boundary piece in the first partition
+  int heading_pieces = 4;   ///< heading intervals per footprint piece in the first partition
   /// Stop once upper / lower - 1 is at most this (with an upper bound given).
   double gap_tolerance = 1e-3;
   /// Refinement rounds, each splitting the cells of a relaxed optimum (the stop when no upper

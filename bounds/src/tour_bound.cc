@@ -45,7 +45,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Sets up to which the relaxed tour is solved by dynamic programming in arrays (2^m x cells).
-constexpr int kDpMaxSets = 12;
+constexpr int kDpMaxSets = 16;
 constexpr int64_t kDpMaxStates = int64_t{1} << 24;
 // A free start's per-cell runs skip states this fraction above the best tour so far, so that
 // each run leaves its cell a bound that later rounds can skip it by.
@@ -415,19 +415,22 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
       v = std::min(v, w[static_cast<size_t>(c) * n + d]);
     }
   std::vector<double> rest((size_t{1} << m) * m, 0.0);
-  for (uint32_t mask = 1; mask <= full; ++mask)
+  std::vector<double> from_unvisited(m);  // least edge into k from an unvisited set
+  for (uint32_t mask = 1; mask <= full; ++mask) {
+    for (int k = 0; k < m; ++k) {
+      double least = kInf;
+      for (int j = 0; j < m; ++j)
+        if (!(mask >> j & 1) && j != k) least = std::min(least, pair[static_cast<size_t>(j) * m + k]);
+      from_unvisited[k] = least;
+    }
     for (int s = 0; s < m; ++s) {
       if (!(mask >> s & 1)) continue;
       double h = 0.0;
-      for (int k = 0; k < m; ++k) {
-        if (mask >> k & 1) continue;
-        double least = pair[static_cast<size_t>(s) * m + k];
-        for (int j = 0; j < m; ++j)
-          if (!(mask >> j & 1) && j != k) least = std::min(least, pair[static_cast<size_t>(j) * m + k]);
-        h += least;
-      }
+      for (int k = 0; k < m; ++k)
+        if (!(mask >> k & 1)) h += std::min(from_unvisited[k], pair[static_cast<size_t>(s) * m + k]);
       rest[static_cast<size_t>(mask) * m + s] = h;
     }
+  }
   // The least edge from each set into the start (given start, closed) or into a run's first
   // cell, and the closing term of a state from it.
   std::vector<double> close_from(m, 0.0);
@@ -436,13 +439,13 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
     if (!closed) return;
     std::fill(close_from.begin(), close_from.end(), kInf);
     for (int c = 0; c < n; ++c) close_from[set_of[c]] = std::min(close_from[set_of[c]], edge_into(c));
-    for (uint32_t mask = 1; mask <= full; ++mask)
-      for (int s = 0; s < m; ++s) {
-        double least = mask == full ? close_from[s] : kInf;
-        for (int j = 0; j < m; ++j)
-          if (!(mask >> j & 1)) least = std::min(least, close_from[j]);
-        close_of[static_cast<size_t>(mask) * m + s] = least;
-      }
+    for (uint32_t mask = 1; mask <= full; ++mask) {
+      double least = kInf;
+      for (int j = 0; j < m; ++j)
+        if (!(mask >> j & 1)) least = std::min(least, close_from[j]);
+      for (int s = 0; s < m; ++s)
+        close_of[static_cast<size_t>(mask) * m + s] = mask == full ? close_from[s] : least;
+    }
   };
   if (first_set < 0) set_closing([&](int c) { return weights_[cells[c]][start_]; });
   // Where a search stops early, what its first states are known to need: every set but the
@@ -503,8 +506,11 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
       } else {
         for (int c = 0; c < n; ++c) cost[at(1u << set_of[c], c)] = weights_[start_][cells[c]];
       }
-      for (uint32_t mask = 1; mask <= full; ++mask) {
+      for (uint32_t mask = 1; mask <= full && !sol.stopped_by_time; ++mask) {
         if ((mask & first_mask) != first_mask) continue;
+        // A run over many sets takes long: the clock is read within it too, and a run cut
+        // short leaves its cell's first_lb as it was.
+        if ((mask & 1023) == 0 && Clock::now() > deadline) sol.stopped_by_time = true;
         for (int c = 0; c < n; ++c) {
           if (!(mask >> set_of[c] & 1)) continue;
           const double g = cost[at(mask, c)];
@@ -531,7 +537,8 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
           }
         }
       }
-      if (first_set >= 0) first_lb[first] = std::max(lb_of(first), std::min(run_best, threshold()));
+      if (first_set >= 0 && !sol.stopped_by_time)
+        first_lb[first] = std::max(lb_of(first), std::min(run_best, threshold()));
     }
     if (sol.stopped_by_time || std::isfinite(best) || !std::isfinite(ceiling)) break;
     ceiling = guess * (1.0 + 2.0 * margin);

@@ -278,24 +278,28 @@ TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
   }
 }
 
-TEST(TourBound, BestFirstSearchBeyondTheDynamicProgrammeIsAValidBound) {
-  // Fourteen disk regions in a row ahead of the start: the straight line that reaches the last
-  // one is the shortest path that senses them all, 13.7 turn radii, so the bound may not pass it.
-  Scenario s;
-  s.vehicle.turn_radius = 1.0;
-  s.start = {0.0, 0.0, 0.0};
-  for (int k = 1; k <= 14; ++k) {
-    s.targets.push_back({static_cast<double>(k), 0.0});
-    s.regions.push_back(0.3);
+TEST(TourBound, ManyRegionsInARowNeverAboveTheStraightPath) {
+  // n disk regions in a row ahead of the start: the straight line that reaches the last one is
+  // the shortest path that senses them all, n - 0.3 turn radii, so the bound may not pass it.
+  // 14 regions are solved by the dynamic programme (at most 16 sets), 18 by best-first search.
+  for (const int n : {14, 18}) {
+    Scenario s;
+    s.vehicle.turn_radius = 1.0;
+    s.start = {0.0, 0.0, 0.0};
+    for (int k = 1; k <= n; ++k) {
+      s.targets.push_back({static_cast<double>(k), 0.0});
+      s.regions.push_back(0.3);
+    }
+    const double straight = n - 0.3;
+    TourBoundOptions o;
+    o.max_rounds = 5;
+    const TourBound b = TourLowerBound(s, o, straight);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    EXPECT_LE(b.lower_bound, straight + 1e-9) << n;
+    // Loose after a few rounds (the first cells' position disks are close to each other, so
+    // their edges are near the straight distance between them), but not trivial.
+    EXPECT_GT(b.lower_bound, 0.55 * straight) << n;
   }
-  TourBoundOptions o;
-  o.max_rounds = 5;
-  const TourBound b = TourLowerBound(s, o, 13.7);
-  ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
-  EXPECT_LE(b.lower_bound, 13.7 + 1e-9);
-  // Loose after a few rounds (the first cells' position disks are close to each other, so their
-  // edges are near the straight distance between them), but not trivial.
-  EXPECT_GT(b.lower_bound, 0.55 * 13.7);
 }
 
 TEST(TourBound, BadInputIsInvalidInput) {

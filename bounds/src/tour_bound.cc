@@ -54,8 +54,10 @@ constexpr double kFirstMargin = 0.01;
 // centres this many times less than beta does. Each edge's branch and bound splits beta
 // itself, so a relaxed tour's edges are close to their cells' least lengths with beta wide;
 // what is left is that the edges into and out of a cell may take different betas, which only
-// splitting beta closes. Measured on DTSPN instances (6 and 8 regions, 20 s): 1 gave 0.926 and
-// 0.869 of the reference lower bound, 10 gave 0.939 and 0.921, 30 gave 0.942 and 0.928.
+// splitting beta closes. Measured on two DTSPN instances (6 and 8 regions of radius 1, 20 s,
+// 2 x 2 first cells), as a fraction of the reference lower bound: arcs weighted by their
+// length alone, 1 gave 0.926 and 0.869, 10 gave 0.939 and 0.921, 30 gave 0.942 and 0.928;
+// with the centres' reach as here, 1 gave 0.930 and 0.884; at 60 s 8 and 30 agree to 0.001.
 constexpr double kArcFirst = 30.0;
 
 // One target's sensing set: a disk of positions (any heading) or a footprint seen from the

@@ -61,8 +61,11 @@ TEST(Touring, DtspnToursAreNeverBelowTheLowerBoundAndWithinATenthPercentOfTheBes
 // The search over orders on an instance where most disks overlap (radius = turning radius = 1):
 // OptimalDTSPN's best tour visits 15 of its 25 regions and senses the other 10 in passing. A
 // search that makes every region a visit of its own, or stays in the first local optimum, ends
-// 5-9 % above that tour; one that lets legs sense regions in passing comes within a percent.
-TEST(Touring, FindsToursThroughOverlappingDisksWithinAPercentOfTheBestPublished) {
+// 5-9 % above that tour; one that lets legs sense regions in passing comes within a percent,
+// and 0.2 % above it while the order is chosen on sampled costs only; searching the order again
+// on the refined route (moves refined where they act, the search's next orders, restarts)
+// comes within a tenth of a percent.
+TEST(Touring, FindsToursThroughOverlappingDisksWithinATenthPercentOfTheBestPublished) {
   const std::string dir = std::filesystem::path(testing::DtspnDataDir()).parent_path() / "search";
   std::istringstream csv(testing::Slurp(dir + "/reference.csv"));
   std::string header, row;
@@ -79,7 +82,7 @@ TEST(Touring, FindsToursThroughOverlappingDisksWithinAPercentOfTheBestPublished)
   const PlanResult r = Registry().Create("touring")->Plan(s);
   ExpectValid(s, r);
   EXPECT_GE(r.length, lower * (1.0 - 1e-9));
-  EXPECT_LE(r.length, upper * 1.01);
+  EXPECT_LE(r.length, upper * 1.001);
 }
 
 TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {

@@ -34,6 +34,13 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("lns_trials", &lns_trials, "search trials in the first round (later rounds: one)", 1, 1000000);
   set.Add("lns_temperature", &lns_temperature,
           "starting temperature of a search trial, relative to the route length", 0.0, 1.0);
+  set.Add("reorder_candidates", &reorder_candidates,
+          "moves of the refined route's order refined around where they act per pass (0 = none)", 0, 1000000);
+  set.Add("elite_routes", &elite_routes,
+          "next shortest distinct orders of each search also refined and reordered (the shortest kept)", 0, 10000);
+  set.Add("restarts", &restarts,
+          "further first-round searches from the first route, each refined and reordered (the shortest kept)", 0,
+          10000);
   set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
@@ -193,8 +200,11 @@ struct Refined {
 
 // Pattern search on all visits at once, order fixed: a 3 x 3 grid of (heading, boundary
 // parameter) around every visit, the best combination a layered shortest path over the grids.
+// With `movable` (one flag per visit not sensed in passing, in order), only the flagged visits
+// are resampled and the others keep their configurations: a local move's neighbourhood.
 Refined Refine(const Problem& problem, std::vector<Sample> visits, double length, double step_psi,
-               double step_u, double min_step, double keep, Budget& budget) {
+               double step_u, double min_step, double keep, Budget& budget,
+               const std::vector<bool>* movable = nullptr) {
   // A target sensed in passing is not resampled but stays on the leg of the visits around it,
   // which must still sense it after every step: resampling it on its own would pin that leg,
   // which can only move through it by moves of all three visits together.
@@ -217,9 +227,10 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     }
     ++out.steps;
     std::vector<Sample> grid;
-    for (const Sample& v : kept) {
+    for (size_t k = 0; k < kept.size(); ++k) {
+      const Sample& v = kept[k];
       grid.push_back(v);  // the incumbent first, so ties keep it
-      if (v.at_start) continue;
+      if (v.at_start || (movable && !(*movable)[k])) continue;
       for (int a = -1; a <= 1; ++a)
         for (int b = -1; b <= 1; ++b) {
           if (a == 0 && b == 0) continue;
@@ -269,6 +280,173 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
     }
   }
   return out;
+}
+
+// The search chooses its order on sampled costs, and refinement changes them: an order one
+// region away from the refined route's may be shorter only once its visits are refined too.
+// So the order is searched again on the refined route itself, by moves of one to three
+// consecutive visits elsewhere (a single region at the best of its samples for its new place,
+// a run of two or three as it is): the `candidates` moves that the legs they change rate best
+// are each refined around where they act (the moved visits, two neighbours on either side,
+// and the two on either side of where they were: Refine with a mask, down to a coarse step),
+// and the first shorter one is taken and refined in full (`full`); a visit whose neighbours'
+// leg senses it anyway becomes a target sensed in passing. Repeats until no move gains.
+Refined Reorder(const Problem& problem, const SampleGraph& graph, Refined out, int candidates, double step_psi,
+                double step_u, double keep, const std::function<Refined(const std::vector<Sample>&, double)>& full,
+                Budget& budget, int64_t* moves) {
+  const bool free = problem.ends() == Ends::kFreeStart, closed = problem.ends() == Ends::kClosed;
+  auto d = [&](const Pose& a, const Pose& b) { return dubins::DubinsShortestLength(a, b, problem.rho()); };
+  // The refinement around a move stops 256 times finer than it starts: fine enough to rank a
+  // move, far coarser than the full refinement that follows a move taken.
+  const double screen_step = step_psi / 256.0;
+  for (;;) {
+    if (budget.TimeUpNow()) {
+      out.time_up = true;
+      return out;
+    }
+    std::vector<Sample> kept;
+    std::vector<int> passed;
+    for (const Sample& v : out.visits) (v.passing ? passed.push_back(v.target) : kept.push_back(v));
+    const int m = static_cast<int>(kept.size());
+    if (m < 2) return out;
+    // A visit the leg between its neighbours senses anyway is dropped: that leg is no longer.
+    bool dropped = false;
+    for (int k = 0; k < m && !dropped; ++k) {
+      if (kept[k].at_start) continue;
+      std::vector<Sample> fewer = kept;
+      fewer.erase(fewer.begin() + k);
+      std::vector<int> more = passed;
+      more.push_back(kept[k].target);
+      const auto placed = WithPassed(problem, fewer, more);
+      if (!placed) continue;
+      const double length = RouteLength(problem, fewer);
+      if (length < out.length * (1.0 - kTie)) {
+        out = full(*placed, length);
+        ++*moves;
+        dropped = true;
+      }
+    }
+    if (out.time_up) return out;
+    if (dropped) continue;
+
+    // A move: the run of `len` visits from kept[p] (cyclically for a loop) goes between rest[j]
+    // and what follows it (rest: the others, from the one after the run on for a loop), at
+    // graph sample `sample` for a single visit (-1: as it is), reversed when `reverse` (every
+    // heading turned half a circle: only disks, whose sets do not depend on it, so the run's
+    // own legs keep their lengths). A run put back where it was (reversed) is a 2-opt move.
+    struct Move {
+      double delta;
+      int p, len, j, sample;
+      bool reverse;
+    };
+    auto disks = [&](int p, int len) {
+      for (int i = 0; i < len; ++i)
+        if (!problem.is_disk(kept[(p + i) % m].target)) return false;
+      return true;
+    };
+    auto flipped = [&](const Pose& q) { return Pose(q.x, q.y, WrapTwoPi(q.heading + kPi)); };
+    std::vector<Move> ranked;
+    const int longest = free ? m / 2 : m;
+    for (int len = 1; len <= std::min(longest, m - 1); ++len) {
+      for (int p = 0; p < (free ? m : m - len + 1); ++p) {
+        if (len > 3 && !disks(p, len)) continue;
+        std::vector<int> run, rest;
+        for (int i = 0; i < len; ++i) run.push_back((p + i) % m);
+        if (std::any_of(run.begin(), run.end(), [&](int i) { return kept[i].at_start; })) continue;
+        for (int i = 0; i < m - len; ++i) rest.push_back(free ? (p + len + i) % m : i < p ? i : i + len);
+        const int r = static_cast<int>(rest.size());
+        // The poses before and after the run where it was and in each slot (none after an open end).
+        const Pose& first = kept[run.front()].pose;
+        const Pose& last = kept[run.back()].pose;
+        auto before = [&](int j) { return free ? kept[rest[j]].pose : j == 0 ? problem.start() : kept[rest[j - 1]].pose; };
+        auto after = [&](int j) -> std::optional<Pose> {
+          if (free) return kept[rest[(j + 1) % r]].pose;
+          if (j < r) return kept[rest[j]].pose;
+          return closed ? std::optional<Pose>(problem.start()) : std::nullopt;
+        };
+        // Slots: free, between rest[j] and rest[j + 1] (j = r - 1: where the run was);
+        // otherwise before rest[j] (j = r: at the end; j = p: where the run was).
+        const int here = free ? r - 1 : p;
+        const std::optional<Pose> was_after = after(here);
+        const Pose was_before = before(here);
+        const double saved = d(was_before, first) + (was_after ? d(last, *was_after) - d(was_before, *was_after) : 0.0);
+        const bool may_reverse = len >= 2 && disks(p, len);
+        for (int j = 0; j < (free ? r : r + 1); ++j) {
+          if (len > 3 && j != here) continue;  // long runs only reverse in place
+          const Pose a = before(j);
+          const std::optional<Pose> b = after(j);
+          auto cost = [&](const Pose& f, const Pose& l) { return d(a, f) + (b ? d(l, *b) - d(a, *b) : 0.0); };
+          if (j != here) {
+            Move best{cost(first, last) - saved, p, len, j, -1, false};
+            if (len == 1)
+              for (int s : graph.cluster(kept[p].target)) {
+                if (graph.sample(s).at_start) continue;
+                const Pose& q = graph.sample(s).pose;
+                const double delta = cost(q, q) - saved;
+                if (delta < best.delta) best.delta = delta, best.sample = s;
+              }
+            ranked.push_back(best);
+          }
+          if (may_reverse) ranked.push_back({cost(flipped(last), flipped(first)) - saved, p, len, j, -1, true});
+        }
+      }
+    }
+    const size_t top = std::min(ranked.size(), static_cast<size_t>(candidates));
+    std::partial_sort(ranked.begin(), ranked.begin() + top, ranked.end(),
+                      [](const Move& x, const Move& y) { return x.delta < y.delta; });
+    bool moved = false;
+    for (size_t c = 0; c < top && !moved; ++c) {
+      if (budget.TimeUpNow()) {
+        out.time_up = true;
+        return out;
+      }
+      const Move& mv = ranked[c];
+      std::vector<int> run, rest;
+      for (int i = 0; i < mv.len; ++i) run.push_back((mv.p + i) % m);
+      if (mv.reverse) std::reverse(run.begin(), run.end());
+      for (int i = 0; i < m - mv.len; ++i) rest.push_back(free ? (mv.p + mv.len + i) % m : i < mv.p ? i : i + mv.len);
+      // The new order as indices into kept, and where the run begins in it.
+      const int at = free ? mv.j + 1 : mv.j;
+      std::vector<int> order(rest.begin(), rest.begin() + at);
+      order.insert(order.end(), run.begin(), run.end());
+      order.insert(order.end(), rest.begin() + at, rest.end());
+      std::vector<Sample> next;
+      for (int i : order) {
+        Sample s = kept[i];
+        if (std::find(run.begin(), run.end(), i) != run.end()) {
+          if (mv.sample >= 0) s = graph.sample(mv.sample), s.passing = false;  // the single visit moved
+          if (mv.reverse) s.heading += kPi, s.pose = flipped(s.pose);
+        }
+        next.push_back(s);
+      }
+      const auto placed = WithPassed(problem, next, passed);
+      if (!placed) continue;
+      // Movable: two visits on either side of the run's ends, and of where it was.
+      auto near = [&](int a, int b) {
+        const int gap = std::abs(a - b);
+        return (free ? std::min(gap, m - gap) : gap) <= 2;
+      };
+      const int ends[] = {at, at + mv.len - 1};
+      const int old_ends[] = {run.front(), run.back()};
+      std::vector<bool> movable(m, false);
+      for (int k = 0; k < m; ++k)
+        for (int e = 0; e < 2; ++e)
+          movable[k] = movable[k] || near(k, ends[e]) ||
+                       (std::find(run.begin(), run.end(), order[k]) == run.end() && near(order[k], old_ends[e]));
+      const Refined local = Refine(problem, *placed, RouteLength(problem, next), step_psi, step_u, screen_step, keep,
+                                   budget, &movable);
+      if (local.time_up) {
+        out.time_up = true;
+        return out;
+      }
+      if (local.length < out.length * (1.0 - keep)) {
+        out = full(local.visits, local.length);
+        ++*moves;
+        moved = true;
+      }
+    }
+    if (out.time_up || !moved) return out;
+  }
 }
 
 // The route flown through its visits, each a leg of a shortest Dubins path, but for the
@@ -656,7 +834,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
   std::vector<Sample> flown = visits;
 
   LnsReport lns;
-  int64_t refinement_steps = 0;
+  int64_t refinement_steps = 0, reorder_moves = 0;
   // The local refinements of a route with its order given (Refine), of the targets it senses
   // in passing (Pass) and of an open path's turns and straights (Polish), over and over while
   // they gain: each starts where another stalls, at the grid spacing of the base samples.
@@ -686,13 +864,29 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
         return out;
     }
   };
+  // Refinement, then the search over orders on the refined route.
+  auto improve = [&](const std::vector<Sample>& from, double from_length) {
+    Refined r = refine(from, from_length);
+    if (options_.reorder_candidates > 0 && !r.time_up)
+      r = Reorder(problem, graph, std::move(r), options_.reorder_candidates, kTwoPi / headings / 2.0,
+                  1.0 / positions / 2.0, options_.tolerance, refine, budget, &reorder_moves);
+    return r;
+  };
+  // Another route refined beside `into` (whose time is not up): taken if shorter and it flies.
+  auto take = [&](Refined other, Refined& into) {
+    const bool up = other.time_up;
+    if (other.length < into.length && flies(other.visits)) into = std::move(other);
+    into.time_up = up;
+  };
+  const Route opening = best;
   int rounds = 0;
   bool converged = false, memory_up = false;
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
     const LnsOptions search{options_.lns_remove, options_.lns_iterations, rounds == 1 ? options_.lns_trials : 1,
-                            options_.lns_temperature};
+                            options_.lns_temperature, options_.elite_routes + 1};
+    lns.elite.clear();
     Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, search, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;
     if (!found.samples.empty() && found.length < length) {
@@ -702,14 +896,32 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
       budget.MarkBest();
     }
     if (time_up) break;
-    Refined refined = refine(visits, length);
+    Refined refined = improve(visits, length);
     // The first round refines the tree's route too: the refinement is a local search, and the
     // two often lie in different basins.
     if (rounds == 1 && !seed.empty() && !refined.time_up) {
-      Refined other = refine(seed, seed_length);
+      Refined other = improve(seed, seed_length);
       const bool other_time_up = other.time_up;
       if (other.length < refined.length) refined = std::move(other);
       refined.time_up = refined.time_up || other_time_up;
+    }
+    // So are the search's next best orders: on sampled costs they rank close to its best, and
+    // refined they may be shorter; each is taken only if its route flies.
+    for (const Route& e : lns.elite) {
+      if (refined.time_up) break;
+      if (e.samples == found.samples) continue;
+      take(improve(Visits(graph, e), e.length), refined);
+    }
+    // The first round also searches again from where it began, as often as `restarts` says,
+    // each search with its own draws: the search's basin is set early, on sampled costs.
+    for (int k = 0; rounds == 1 && !exact && k < options_.restarts && !refined.time_up; ++k) {
+      lns.elite.clear();
+      const Route again = Lns(graph, opening, search, rng, budget, &lns);
+      if (lns.time_up) {
+        refined.time_up = true;
+        break;
+      }
+      take(improve(Visits(graph, again), again.length), refined);
     }
     time_up = refined.time_up;
     visits = refined.visits;
@@ -770,6 +982,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"rounds", rounds},
                     {"refinement_steps", refinement_steps},
                     {"lns_iterations", lns.iterations},
+                    {"reorder_moves", reorder_moves},
                     {"tree_seed_length", NumberOrNull(seed_length * frame.unit())},
                     {"order", order},
                     {"configurations", configurations}};

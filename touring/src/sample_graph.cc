@@ -501,6 +501,28 @@ Route Repair(const SampleGraph& g, std::vector<int> seq, int rule, PassCache& pa
   }
 }
 
+// Keeps `route` among the `size` shortest routes of distinct orders in `elite` (shortest first).
+void Offer(const SampleGraph& g, const Route& route, int size, std::vector<Route>& elite) {
+  if (size <= 0 || (static_cast<int>(elite.size()) == size && !(route.length < elite.back().length))) return;
+  auto canonical = [&](const Route& r) {
+    std::vector<int> order = Order(g, r);
+    if (g.problem().ends() == Ends::kFreeStart)
+      std::rotate(order.begin(), std::min_element(order.begin(), order.end()), order.end());
+    return order;
+  };
+  const std::vector<int> order = canonical(route);
+  for (auto it = elite.begin(); it != elite.end(); ++it) {
+    if (canonical(*it) != order) continue;
+    if (!(route.length < it->length)) return;
+    elite.erase(it);  // the same order at shorter samples takes its place
+    break;
+  }
+  elite.insert(std::upper_bound(elite.begin(), elite.end(), route,
+                                [](const Route& a, const Route& b) { return a.length < b.length; }),
+               route);
+  if (static_cast<int>(elite.size()) > size) elite.pop_back();
+}
+
 }  // namespace
 
 Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19937_64& rng, Budget& budget,
@@ -538,6 +560,7 @@ Route Lns(const SampleGraph& g, Route seed, const LnsOptions& options, std::mt19
       }
       const int rule = std::uniform_int_distribution<int>(0, 2)(rng);
       Route candidate = Repair(g, std::move(seq), rule, passes, rng);
+      Offer(g, candidate, options.elite, report->elite);
       if (candidate.length < trial_best.length * (1.0 - 1e-12)) {
         trial_best = candidate;
         quiet = 0;

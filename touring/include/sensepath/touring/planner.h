@@ -18,7 +18,15 @@
 // their lengths (each alone and with its next or next but one), the path ending where it first
 // senses every target, so that the sensing order and the legs' shapes change freely. Each gives
 // back the sensing configurations of its path, whose chain of Dubins paths is no longer; the
-// three repeat while they gain. The refined visits join the samples, with the configurations at which
+// three repeat while they gain. The search chose the order on sampled costs, which refinement
+// changes, so the order is then searched again on the refined route (Reorder): moves of one to
+// three consecutive visits elsewhere (reversed too, on disks) and reversals of longer runs in
+// place (2-opt), the `reorder_candidates` best by the legs they change each refined around
+// where they act, the first shorter one taken and refined in full, until none gains; a visit
+// the leg between its neighbours senses anyway is dropped. The next `elite_routes` shortest
+// distinct orders each large-neighbourhood search met, and in the first round the best routes
+// of `restarts` further searches from the first route, are refined and reordered too, and the
+// shortest that flies is kept. The refined visits join the samples, with the configurations at which
 // a turn or a turn and a straight leaving each visit first senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
@@ -32,7 +40,8 @@
 // samples alone finds only by chance.
 //
 // details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
-// the graph at the end), "rounds", "refinement_steps", "lns_iterations", "tree_seed_length" (the seed's
+// the graph at the end), "rounds", "refinement_steps", "lns_iterations", "reorder_moves" (moves
+// Reorder took), "tree_seed_length" (the seed's
 // route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 // With `bound`, also the certified lower bound of bounds/tour_bound.h with the path's length as
@@ -65,6 +74,18 @@ struct TouringOptions {
   int64_t lns_iterations = 60;
   int lns_trials = 4;  ///< search trials in the first round (later rounds: one)
   double lns_temperature = 0.1;  ///< starting temperature of a trial, relative to the length
+  /// After each refinement, the order is searched again on the refined route: per pass, this
+  /// many moves of one to three visits elsewhere (best first by the legs they change) are
+  /// refined around where they act, and the first shorter one is taken (0 = none).
+  int reorder_candidates = 40;
+  /// Besides its best, each large-neighbourhood search keeps this many of the shortest routes
+  /// of distinct orders it met; each is refined and reordered too, and the shortest that flies
+  /// is kept (sampled costs rank orders only roughly).
+  int elite_routes = 8;
+  /// The first round's large-neighbourhood search runs this many more times from the first
+  /// route, each with its own random draws, refined and reordered; the shortest route that
+  /// flies is kept (none when the exact programme serves).
+  int restarts = 2;
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

@@ -96,6 +96,8 @@ Route SolveExact(const SampleGraph& g, Budget& budget);
 struct LnsReport {
   int64_t iterations = 0;
   bool time_up = false;
+  /// The shortest routes of distinct orders the search met (LnsOptions::elite), shortest first.
+  std::vector<Route> elite;
 };
 struct LnsOptions {
   int remove = 8;  ///< most visits removed and reinserted per iteration
@@ -106,6 +108,8 @@ struct LnsOptions {
   /// The starting temperature relative to the route's length: a route this much longer is
   /// taken with probability 1/e at first.
   double temperature = 0.1;
+  /// How many of the shortest routes of distinct orders (a loop's up to rotation) to keep.
+  int elite = 0;
 };
 /// Large-neighbourhood search from `seed` (GLNS's scheme, Smith and Imeson 2017): remove
 /// 1..remove visits (random ones, a run of consecutive ones, those nearest a random target, or

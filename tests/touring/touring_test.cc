@@ -85,6 +85,29 @@ TEST(Touring, FindsToursThroughOverlappingDisksWithinATenthPercentOfTheBestPubli
   EXPECT_LE(r.length, upper * 1.001);
 }
 
+// The search over orders on the refined route takes a move only when it shortens the route, so
+// after one round (the search the same, its next orders and restarts off) touring with it is
+// never longer than without it, and on these instances it does take moves. Closed tours with
+// a free start (disks: moves reversed too) and open paths (footprints: never reversed).
+TEST(Touring, ReorderingTheRefinedRouteNeverLengthensIt) {
+  const KeyValues one = {{"headings", "8"}, {"positions", "8"}, {"max_rounds", "1"},
+                         {"elite_routes", "0"}, {"restarts", "0"}};
+  KeyValues off = one;
+  off["reorder_candidates"] = "0";
+  const auto with = Registry().Create("touring", one), without = Registry().Create("touring", off);
+  std::vector<Scenario> cases = testing::ThesisScenarios(8, 4, 400);
+  for (const testing::DtspnTour& t : testing::ReadDtspnTours()) cases.push_back(testing::DtspnScenario(t));
+  int64_t moves = 0;
+  for (const Scenario& s : cases) {
+    const PlanResult a = with->Plan(s), b = without->Plan(s);
+    EXPECT_TRUE(a.usable() && b.usable()) << s.id;
+    EXPECT_EQ(VerifyPlan(s, a), "") << s.id;
+    EXPECT_LE(a.length, b.length * (1.0 + 1e-12)) << s.id;
+    moves += a.details.value("reorder_moves", int64_t{0});
+  }
+  EXPECT_GT(moves, 0);
+}
+
 TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {
   const auto registry = Registry();
   const auto touring = registry.Create("touring");

@@ -81,7 +81,7 @@ struct TouringOptions {
   /// Besides its best, each large-neighbourhood search keeps this many of the shortest routes
   /// of distinct orders it met; each is refined and reordered too, and the shortest that flies
   /// is kept (sampled costs rank orders only roughly).
-  int elite_routes = 8;
+  int elite_routes = 24;
   /// The first round's large-neighbourhood search runs this many more times from the first
   /// route, each with its own random draws, refined and reordered; the shortest route that
   /// flies is kept (none when the exact programme serves).

@@ -37,7 +37,7 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("reorder_candidates", &reorder_candidates,
           "moves of the refined route's order refined around where they act per pass (0 = none)", 0, 1000000);
   set.Add("elite_routes", &elite_routes,
-          "next shortest distinct orders of each search also refined and reordered (the shortest kept)", 0, 10000);
+          "next shortest distinct orders of each search (at most one per target) also refined and reordered", 0, 10000);
   set.Add("restarts", &restarts,
           "further first-round searches from the first route, each refined and reordered (the shortest kept)", 0,
           10000);
@@ -885,7 +885,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     ++rounds;
     const double before = length;
     const LnsOptions search{options_.lns_remove, options_.lns_iterations, rounds == 1 ? options_.lns_trials : 1,
-                            options_.lns_temperature, options_.elite_routes + 1};
+                            options_.lns_temperature, std::min(options_.elite_routes, n) + 1};
     lns.elite.clear();
     Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, search, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;

@@ -23,11 +23,12 @@
 // three consecutive visits elsewhere (reversed too, on disks) and reversals of longer runs in
 // place (2-opt), the `reorder_candidates` best by the legs they change each refined around
 // where they act, the first shorter one taken and refined in full, until none gains; a visit
-// the leg between its neighbours senses anyway is dropped. The next `elite_routes` shortest
-// distinct orders each large-neighbourhood search met, and in the first round the best routes
-// of `restarts` further searches from the first route, are refined and reordered too, and the
-// shortest that flies is kept. The refined visits join the samples, with the configurations at which
-// a turn or a turn and a straight leaving each visit first senses the next targets (and, from
+// the leg between its neighbours senses anyway is dropped. The next `elite_routes` (at most
+// one per target) shortest distinct orders each large-neighbourhood search met, and in the
+// first round the best routes of `restarts` further searches from the first route, are refined
+// and reordered too, and the shortest that flies is kept. The refined visits join the samples,
+// with the configurations at which a turn or a turn and a straight leaving each visit first
+// senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
 // planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
 // time limit with the best route so far (status time_limit).
@@ -78,9 +79,10 @@ struct TouringOptions {
   /// many moves of one to three visits elsewhere (best first by the legs they change) are
   /// refined around where they act, and the first shorter one is taken (0 = none).
   int reorder_candidates = 40;
-  /// Besides its best, each large-neighbourhood search keeps this many of the shortest routes
-  /// of distinct orders it met; each is refined and reordered too, and the shortest that flies
-  /// is kept (sampled costs rank orders only roughly).
+  /// Besides its best, each large-neighbourhood search keeps this many (and at most one per
+  /// target, so that few targets stay quick) of the shortest routes of distinct orders it met;
+  /// each is refined and reordered too, and the shortest that flies is kept (sampled costs
+  /// rank orders only roughly).
   int elite_routes = 24;
   /// The first round's large-neighbourhood search runs this many more times from the first
   /// route, each with its own random draws, refined and reordered; the shortest route that

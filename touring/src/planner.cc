@@ -286,7 +286,8 @@ Refined Refine(const Problem& problem, std::vector<Sample> visits, double length
 // region away from the refined route's may be shorter only once its visits are refined too.
 // So the order is searched again on the refined route itself, by moves of one to three
 // consecutive visits elsewhere (a single region at the best of its samples for its new place,
-// a run of two or three as it is): the `candidates` moves that the legs they change rate best
+// a run of two or three as it is or reversed) and reversals of longer runs in place (2-opt;
+// reversals only on disks): the `candidates` moves that the legs they change rate best
 // are each refined around where they act (the moved visits, two neighbours on either side,
 // and the two on either side of where they were: Refine with a mask, down to a coarse step),
 // and the first shorter one is taken and refined in full (`full`); a visit whose neighbours'

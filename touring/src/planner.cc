@@ -41,6 +41,8 @@ void TouringOptions::Declare(OptionSet& set) {
   set.Add("restarts", &restarts,
           "further first-round searches from the first route, each refined and reordered (the shortest kept)", 0,
           10000);
+  set.Add("wide_min_targets", &wide_min_targets,
+          "elite_routes and restarts apply only with at least this many targets", 0, 1000000);
   set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
@@ -880,13 +882,16 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     into.time_up = up;
   };
   const Route opening = best;
+  const bool wide = n >= options_.wide_min_targets;
+  const int elite_routes = wide ? std::min(options_.elite_routes, n) : 0;
+  const int restarts = wide ? options_.restarts : 0;
   int rounds = 0;
   bool converged = false, memory_up = false;
   while (rounds < options_.max_rounds && !time_up && !converged) {
     ++rounds;
     const double before = length;
     const LnsOptions search{options_.lns_remove, options_.lns_iterations, rounds == 1 ? options_.lns_trials : 1,
-                            options_.lns_temperature, std::min(options_.elite_routes, n) + 1};
+                            options_.lns_temperature, elite_routes + 1};
     lns.elite.clear();
     Route found = fits() ? SolveExact(graph, budget) : Lns(graph, best, search, rng, budget, &lns);
     time_up = found.samples.empty() || lns.time_up;
@@ -915,7 +920,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     }
     // The first round also searches again from where it began, as often as `restarts` says,
     // each search with its own draws: the search's basin is set early, on sampled costs.
-    for (int k = 0; rounds == 1 && !exact && k < options_.restarts && !refined.time_up; ++k) {
+    for (int k = 0; rounds == 1 && !exact && k < restarts && !refined.time_up; ++k) {
       lns.elite.clear();
       const Route again = Lns(graph, opening, search, rng, budget, &lns);
       if (lns.time_up) {

@@ -26,7 +26,8 @@
 // the leg between its neighbours senses anyway is dropped. The next `elite_routes` (at most
 // one per target) shortest distinct orders each large-neighbourhood search met, and in the
 // first round the best routes of `restarts` further searches from the first route, are refined
-// and reordered too, and the shortest that flies is kept. The refined visits join the samples,
+// and reordered too, and the shortest that flies is kept (both only from `wide_min_targets`
+// targets on, where the search's own route is not enough). The refined visits join the samples,
 // with the configurations at which a turn or a turn and a straight leaving each visit first
 // senses the next targets (and, from
 // the start, every target: Problem::Probe), and the search runs again; the
@@ -88,6 +89,13 @@ struct TouringOptions {
   /// route, each with its own random draws, refined and reordered; the shortest route that
   /// flies is kept (none when the exact programme serves).
   int restarts = 2;
+  /// `elite_routes` and `restarts` apply only to problems of at least this many targets. On
+  /// the DTSPN instances of 6 to 20 regions the search's own route, refined and reordered, is
+  /// within 0.03 % of the best published tours on average for every n at 1.2 s mean or less;
+  /// both together gained at most 0.02 % there, at ten times the time (14 s mean at 18
+  /// regions). On 8 thesis targets they changed nothing. At 25 regions they take the mean
+  /// below the published tours (README, DTSPN).
+  int wide_min_targets = 21;
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

@@ -347,7 +347,7 @@ Refined Reorder(const Problem& problem, const SampleGraph& graph, Refined out, i
         if (!problem.is_disk(kept[(p + i) % m].target)) return false;
       return true;
     };
-    auto flipped = [&](const Pose& q) { return Pose(q.x, q.y, WrapTwoPi(q.heading + kPi)); };
+    auto flipped = [&](const Pose& q) { return Pose{q.x, q.y, WrapTwoPi(q.heading + kPi)}; };
     std::vector<Move> ranked;
     const int longest = free ? m / 2 : m;
     for (int len = 1; len <= std::min(longest, m - 1); ++len) {

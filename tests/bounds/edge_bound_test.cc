@@ -274,45 +274,6 @@ TEST(EdgeBound, FootprintCellHoldsItsPositionsAndTurningCircleCentres) {
   }
 }
 
-TEST(EdgeBound, FootprintCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
-  // Oracle: the least exact Dubins length over a grid of the two cells' own configurations (the
-  // circle disks are tighter than the position disk and heading interval, so the bound must be
-  // checked against configurations that really belong to the cells). Cells start from a point,
-  // another footprint cell of the same target (both sensings close by), or of another target.
-  std::mt19937_64 rng(22);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int raised = 0;
-  for (const double rho : {1.0, 1700.0}) {
-    for (int i = 0; i < 250; ++i) {
-      const double max_width = i % 3 == 0 ? 0.2 : (i % 3 == 1 ? 0.8 : 3.0);
-      const FootprintPiece fb = RandomFootprintPiece(rng, rho, max_width);
-      FootprintPiece fa = RandomFootprintPiece(rng, rho, max_width);
-      if (i % 4 == 1) fa.target = fb.target + 0.3 * rho * Eigen::Vector2d(unit(rng), unit(rng));
-      std::vector<Pose> from = fa.Samples(7, 9);
-      Cell a = fa.Geometry(rho);
-      if (i % 4 == 0) {  // a point start
-        from = {from[unit(rng) < 0.5 ? 0 : from.size() / 2]};
-        a = Cell{from[0].position(), 0.0, from[0].heading, 0.0};
-      }
-      const Cell b = fb.Geometry(rho);
-      double sampled = std::numeric_limits<double>::infinity();
-      for (const Pose& p : from)
-        for (const Pose& q : fb.Samples(7, 9))
-          sampled = std::min(sampled, DubinsShortestLength(p, q, rho));
-      const double interval = IntervalLowerBound(a, b, rho);
-      const double lb = EdgeLowerBound(a, b, rho);
-      ASSERT_LE(interval, sampled + 1e-9 * rho) << i << " rho " << rho;
-      ASSERT_LE(lb, sampled + 1e-9 * rho) << i << " rho " << rho;
-      // The circle disks only add knowledge: never below the bound of the same cells without.
-      Cell plain_a = a, plain_b = b;
-      plain_a.circles_rho = plain_b.circles_rho = 0.0;
-      const double plain = IntervalLowerBound(plain_a, plain_b, rho);
-      ASSERT_GE(interval, plain - 1e-12 * rho) << i;
-      if (interval > plain + 1e-3 * rho) ++raised;
-    }
-  }
-  EXPECT_GT(raised, 50);  // and they do raise it, often
-}
 
 // A random arc cell of a disk within 3 turn radii: the disk's radius from 0.25 to 2 turn radii,
 // an arc of up to `max_width` radians, a beta interval of up to `max_width` inside [0, pi].
@@ -372,21 +333,24 @@ TEST(EdgeBound, ArcCellHoldsItsPositionsHeadingsAndTurningCircleCentres) {
   }
 }
 
-TEST(EdgeBound, ArcCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
-  // Oracle: the least exact Dubins length over a grid of the two cells' own configurations
-  // (their circle disks and the splitting in arc angle and beta are checked against
-  // configurations that really belong to the cells). Cells start from a point, an arc cell of a
-  // disk close by (overlapping disks), or of a disk anywhere.
-  std::mt19937_64 rng(32);
+// Oracle for cells of one kind: the least exact Dubins length over a grid of the two cells' own
+// configurations (the circle disks are tighter than the position disk and heading interval, and
+// the branch and bound splits the cells in their own parameters, so the bound must be checked
+// against configurations that really belong to the cells). Cells start from a point, a cell of
+// a set close by (`near`: moves the first piece's target within that many turn radii of the
+// second's), or of a set anywhere. `raised` counts the pairs whose circle disks raise the bound.
+template <class Piece, class Random, class Near>
+void CheckBelowSampledMinimum(uint64_t seed, Random random, Near near, int samples_a, int samples_b,
+                              int* raised) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int raised = 0;
   for (const double rho : {1.0, 1700.0}) {
     for (int i = 0; i < 250; ++i) {
       const double max_width = i % 3 == 0 ? 0.2 : (i % 3 == 1 ? 0.8 : 3.0);
-      const ArcPiece pb = RandomArcPiece(rng, rho, max_width);
-      ArcPiece pa = RandomArcPiece(rng, rho, max_width);
-      if (i % 4 == 1) pa.t = pb.t + 0.5 * rho * Eigen::Vector2d(unit(rng), unit(rng));
-      std::vector<Pose> from = pa.Samples(9, 9);
+      const Piece pb = random(rng, rho, max_width);
+      Piece pa = random(rng, rho, max_width);
+      if (i % 4 == 1) near(pa, pb, rho * Eigen::Vector2d(unit(rng), unit(rng)));
+      std::vector<Pose> from = pa.Samples(samples_a, samples_b);
       Cell a = pa.Geometry(rho);
       if (i % 4 == 0) {  // a point start
         from = {from[unit(rng) < 0.5 ? 0 : from.size() / 2]};
@@ -395,21 +359,40 @@ TEST(EdgeBound, ArcCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
       const Cell b = pb.Geometry(rho);
       double sampled = std::numeric_limits<double>::infinity();
       for (const Pose& p : from)
-        for (const Pose& q : pb.Samples(9, 9))
+        for (const Pose& q : pb.Samples(samples_a, samples_b))
           sampled = std::min(sampled, DubinsShortestLength(p, q, rho));
       const double interval = IntervalLowerBound(a, b, rho);
       const double lb = EdgeLowerBound(a, b, rho);
       ASSERT_LE(interval, sampled + 1e-9 * rho) << i << " rho " << rho;
       ASSERT_LE(lb, sampled + 1e-9 * rho) << i << " rho " << rho;
+      // The circle disks only add knowledge: never below the bound of the same cells without.
       Cell plain_a = a, plain_b = b;
       plain_a.circles_rho = plain_b.circles_rho = 0.0;
       plain_a.arc = plain_b.arc = false;
       const double plain = IntervalLowerBound(plain_a, plain_b, rho);
       ASSERT_GE(interval, plain - 1e-12 * rho) << i;
-      if (interval > plain + 1e-3 * rho) ++raised;
+      if (interval > plain + 1e-3 * rho) ++*raised;
     }
   }
+}
+
+TEST(EdgeBound, ArcCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
+  // Close by: an arc cell of a disk 0.5 turn radii away (overlapping disks).
+  int raised = 0;
+  ASSERT_NO_FATAL_FAILURE(CheckBelowSampledMinimum<ArcPiece>(
+      32, RandomArcPiece, [](ArcPiece& a, const ArcPiece& b, const Eigen::Vector2d& d) { a.t = b.t + 0.5 * d; }, 9,
+      9, &raised));
   EXPECT_GT(raised, 20);  // the circle disks raise it often
+}
+
+TEST(EdgeBound, FootprintCellsNeverAboveTheSampledMinimumOfTheirConfigurations) {
+  // Close by: another footprint cell of a target 0.3 turn radii away (both sensings nearby).
+  int raised = 0;
+  ASSERT_NO_FATAL_FAILURE(CheckBelowSampledMinimum<FootprintPiece>(
+      22, RandomFootprintPiece,
+      [](FootprintPiece& a, const FootprintPiece& b, const Eigen::Vector2d& d) { a.target = b.target + 0.3 * d; },
+      7, 9, &raised));
+  EXPECT_GT(raised, 50);  // and they do raise it, often
 }
 
 TEST(EdgeBound, InvariantUnderScaleTranslationAndRotation) {

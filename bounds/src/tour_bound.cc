@@ -28,6 +28,8 @@ void TourBoundOptions::Declare(OptionSet& set) {
   set.Add("max_rounds", &max_rounds,
           "refinement rounds (splits of the relaxed optimum's cells) at most", 1, 100000000);
   set.Add("max_cells", &max_cells, "cells over all targets at most", 1, 100000);
+  set.Add("max_sets", &max_sets,
+          "sensing sets bounded at most (beyond, a spread subset of this many)", 1, 63);
   set.Add("max_states", &max_states, "states of one relaxed tour search at most", 1,
           int64_t{1} << 40);
   edge.Declare(set);
@@ -103,6 +105,7 @@ class Relaxation {
         set.disk_radius = s.sensor.radius();
       sets_.push_back(set);
     }
+    KeepSpreadSubset();
     // Every angle of the partition is measured from a direction that turns with the scenario.
     double ref = s.start.heading;
     if (s.free_start) {
@@ -132,6 +135,43 @@ class Relaxation {
       start_ = AddPiece(start);
     }
     for (int k = 0; k < static_cast<int>(sets_.size()); ++k) InitialPieces(k, ref);
+  }
+
+  // Beyond options_.max_sets sets the relaxed tour's programme runs out of states after a few
+  // refinements, so only a subset is kept: a path that senses every target senses the subset's,
+  // and its entries into the subset's sets bound it the same way (header), so the subset's
+  // bound is a bound. The sets kept are spread out, those a tour through them passes near
+  // least: farthest-point selection by the gap between position disks (from the start, or
+  // the first set with a free start), the first-found of equal gaps (ties are exact only).
+  void KeepSpreadSubset() {
+    const int total = static_cast<int>(sets_.size());
+    if (total <= std::max(options_.max_sets, 1)) return;
+    const auto reach = [this](const SensingSet& set) {
+      return set.disk_radius > 0.0 ? set.disk_radius : scenario_.sensor.reach();
+    };
+    std::vector<double> gap(total, kInf);
+    std::vector<char> kept(total, 0);
+    const auto keep = [&](int k) {
+      kept[k] = 1;
+      for (int j = 0; j < total; ++j)
+        gap[j] = std::min(gap[j], (sets_[j].t - sets_[k].t).norm() - reach(sets_[j]) - reach(sets_[k]));
+    };
+    if (scenario_.free_start) {
+      keep(0);
+    } else {
+      for (int j = 0; j < total; ++j)
+        gap[j] = (sets_[j].t - scenario_.start.position()).norm() - reach(sets_[j]);
+    }
+    while (std::count(kept.begin(), kept.end(), 1) < options_.max_sets) {
+      int far = -1;
+      for (int j = 0; j < total; ++j)
+        if (!kept[j] && (far < 0 || gap[j] > gap[far])) far = j;
+      keep(far);
+    }
+    std::vector<SensingSet> subset;
+    for (int j = 0; j < total; ++j)
+      if (kept[j]) subset.push_back(sets_[j]);
+    sets_ = subset;
   }
 
   int sets() const { return static_cast<int>(sets_.size()); }
@@ -510,52 +550,62 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
   for (int c = 0; c < n; ++c)
     for (int d = 0; d < n; ++d) w[static_cast<size_t>(c) * n + d] = weights_[cells[c]][cells[d]];
   const uint32_t full = (1u << m) - 1;
-  // Completion bound of a state (mask, last set s), consistent and admissible: the rest of
-  // the path enters every unvisited set k once, from s or another unvisited set, so by an edge
-  // at least pair[j][k] (the least edge from set j to set k) for some such j; a closed tour's
-  // last edge enters the start (or, with a free start, the run's first cell: added per run)
-  // from an unvisited set, or from s when none is left. Moving on to a set k removes k from
-  // the sources of the others (their minima only rise), and the edge taken is at least the
-  // term it removes, so g + bound never falls along a path. Used to skip states that cannot
-  // beat the best.
-  std::vector<double> pair(static_cast<size_t>(m) * m, kInf);
+  // Completion bound of a state (mask, last cell c), consistent and admissible: the exact
+  // completion of a coarser problem. Between sets, let pair[j][k] be the least edge from a
+  // cell of set j to one of set k, and H(mask, s) the least cost of a path over sets from s
+  // through every set not in mask, each once, by pair edges, then (a closed tour) into the
+  // start or, with a free start, the run's first cell (close_from[s]: the least edge from set
+  // s into it); H(full, s) = close_from[s] (0 for an open path). The rest of the relaxed tour
+  // from (mask, c) is such a path with every edge at least its pair edge, so it is at least
+  //   h(mask, c) = min over k not in mask of (out[c][k] + H(mask | k, k)),
+  // out[c][k] the least edge from c into set k (h(full, c): c's own closing edge). It is
+  // consistent: moving on to a cell d of set k by edge e >= out[c][k],
+  // h(mask | k, d) >= min over k' of (pair[k][k'] + H(mask | k | k', k')) = H(mask | k, k), so
+  // h(mask, c) <= e + h(mask | k, d), and g + h never falls along a path. Used to skip states
+  // that cannot beat the best.
+  std::vector<double> out(static_cast<size_t>(n) * m, kInf);
   for (int c = 0; c < n; ++c)
     for (int d = 0; d < n; ++d) {
-      double& v = pair[static_cast<size_t>(set_of[c]) * m + set_of[d]];
+      double& v = out[static_cast<size_t>(c) * m + set_of[d]];
       v = std::min(v, w[static_cast<size_t>(c) * n + d]);
     }
-  std::vector<double> rest((size_t{1} << m) * m, 0.0);
-  std::vector<double> from_unvisited(m);  // least edge into k from an unvisited set
-  for (uint32_t mask = 1; mask <= full; ++mask) {
+  std::vector<double> pair(static_cast<size_t>(m) * m, kInf);
+  for (int c = 0; c < n; ++c)
     for (int k = 0; k < m; ++k) {
-      double least = kInf;
-      for (int j = 0; j < m; ++j)
-        if (!(mask >> j & 1) && j != k) least = std::min(least, pair[static_cast<size_t>(j) * m + k]);
-      from_unvisited[k] = least;
+      double& v = pair[static_cast<size_t>(set_of[c]) * m + k];
+      v = std::min(v, out[static_cast<size_t>(c) * m + k]);
     }
-    for (int s = 0; s < m; ++s) {
-      if (!(mask >> s & 1)) continue;
-      double h = 0.0;
-      for (int k = 0; k < m; ++k)
-        if (!(mask >> k & 1)) h += std::min(from_unvisited[k], pair[static_cast<size_t>(s) * m + k]);
-      rest[static_cast<size_t>(mask) * m + s] = h;
-    }
-  }
-  // The least edge from each set into the start (given start, closed) or into a run's first
-  // cell, and the closing term of a state from it.
   std::vector<double> close_from(m, 0.0);
-  std::vector<double> close_of((size_t{1} << m) * m, 0.0);
-  const auto set_closing = [&](const auto& edge_into) {
-    if (!closed) return;
-    std::fill(close_from.begin(), close_from.end(), kInf);
-    for (int c = 0; c < n; ++c) close_from[set_of[c]] = std::min(close_from[set_of[c]], edge_into(c));
-    for (uint32_t mask = 1; mask <= full; ++mask) {
-      double least = kInf;
-      for (int j = 0; j < m; ++j)
-        if (!(mask >> j & 1)) least = std::min(least, close_from[j]);
-      for (int s = 0; s < m; ++s)
-        close_of[static_cast<size_t>(mask) * m + s] = mask == full ? close_from[s] : least;
+  std::vector<double> completion((size_t{1} << m) * m, 0.0);  // H(mask, s)
+  // H from close_from, by masks in decreasing order (mask | k is larger than mask).
+  const auto set_completion = [&] {
+    for (uint32_t mask = full;; --mask) {
+      for (int s = 0; s < m; ++s) {
+        if (!(mask >> s & 1)) continue;
+        double least = mask == full ? close_from[s] : kInf;
+        for (int k = 0; k < m && mask != full; ++k)
+          if (!(mask >> k & 1))
+            least = std::min(least, pair[static_cast<size_t>(s) * m + k] +
+                                        completion[static_cast<size_t>(mask | (1u << k)) * m + k]);
+        completion[static_cast<size_t>(mask) * m + s] = least;
+      }
+      if (mask == 1) break;
     }
+  };
+  const auto set_closing = [&](const auto& edge_into) {
+    if (closed) {
+      std::fill(close_from.begin(), close_from.end(), kInf);
+      for (int c = 0; c < n; ++c) close_from[set_of[c]] = std::min(close_from[set_of[c]], edge_into(c));
+    }
+    set_completion();
+  };
+  // h(mask, c) for mask != full.
+  const auto rest = [&](uint32_t mask, int c) {
+    const double* o = out.data() + static_cast<size_t>(c) * m;
+    double h = kInf;
+    for (int k = 0; k < m; ++k)
+      if (!(mask >> k & 1)) h = std::min(h, o[k] + completion[static_cast<size_t>(mask | (1u << k)) * m + k]);
+    return h;
   };
   if (first_set < 0) set_closing([&](int c) { return weights_[cells[c]][start_]; });
   // Where a search stops early, what its first states are known to need: every set but the
@@ -624,8 +674,10 @@ Relaxation::Solution Relaxation::SolveByDp(const std::vector<std::vector<int>>& 
         for (int c = 0; c < n; ++c) {
           if (!(mask >> set_of[c] & 1)) continue;
           const double g = cost[at(mask, c)];
-          const size_t state = static_cast<size_t>(mask) * m + set_of[c];
-          const double h = rest[state] + close_of[state];
+          if (!(g < threshold())) continue;
+          const double h =
+              mask == full ? (closed ? (first_set >= 0 ? w[static_cast<size_t>(c) * n + fc] : weights_[cells[c]][start_]) : 0.0)
+                           : rest(mask, c);
           if (!(g + h < threshold())) continue;
           if (prune) through[c] = std::min(through[c], g + h);
           if (mask == full) {

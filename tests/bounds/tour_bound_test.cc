@@ -212,6 +212,13 @@ TEST(TourBound, FreeStartNeverAboveABruteForceGridTour) {
       EXPECT_GT(b.lower_bound, 0.5 * grid) << k;
       std::printf("free start %d: lower %.4f, grid tour %.4f\n", k, b.lower_bound, grid);
     }
+    // A subset of the regions (max_sets) bounds the same tours.
+    TourBoundOptions subset = o;
+    subset.max_sets = 2;
+    const TourBound b = TourLowerBound(s, subset, grid);
+    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+    EXPECT_LE(b.lower_bound, grid + 1e-9) << k;
+    EXPECT_EQ(b.order.size(), 2u) << k;
   }
 }
 
@@ -321,8 +328,10 @@ TEST(TourBound, NeverAboveOptimalDtspnsUpperBound) {
 TEST(TourBound, ManyRegionsInARowNeverAboveTheStraightPath) {
   // n disk regions in a row ahead of the start: the straight line that reaches the last one is
   // the shortest path that senses them all, n - 0.3 turn radii, so the bound may not pass it.
-  // 14 regions are solved by the dynamic programme (at most 16 sets), 18 by best-first search.
-  for (const int n : {14, 18}) {
+  // With every set kept (max_sets), 14 regions are solved by the dynamic programme (at most 16
+  // sets), 18 by best-first search; by default a spread subset of 10 sets, which holds the
+  // farthest region, so the bound is still close to the straight path.
+  for (const int n : {14, 18, 30}) {
     Scenario s;
     s.vehicle.turn_radius = 1.0;
     s.start = {0.0, 0.0, 0.0};
@@ -333,12 +342,17 @@ TEST(TourBound, ManyRegionsInARowNeverAboveTheStraightPath) {
     const double straight = n - 0.3;
     TourBoundOptions o;
     o.max_rounds = 5;
-    const TourBound b = TourLowerBound(s, o, straight);
-    ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
-    EXPECT_LE(b.lower_bound, straight + 1e-9) << n;
-    // Loose after a few rounds (the first cells' position disks are close to each other, so
-    // their edges are near the straight distance between them), but not trivial.
-    EXPECT_GT(b.lower_bound, 0.55 * straight) << n;
+    for (const int max_sets : {63, 10}) {
+      if (n > 18 && max_sets > 18) continue;  // best-first search over 30 sets is slow
+      o.max_sets = max_sets;
+      const TourBound b = TourLowerBound(s, o, straight);
+      ASSERT_NE(b.status, PlanStatus::kInvalidInput) << b.message;
+      EXPECT_LE(b.lower_bound, straight + 1e-9) << n;
+      // Loose after a few rounds (the first cells' position disks are close to each other, so
+      // their edges are near the straight distance between them), but not trivial.
+      EXPECT_GT(b.lower_bound, 0.55 * straight) << n << " max_sets " << max_sets;
+      EXPECT_EQ(b.order.size(), static_cast<size_t>(std::min(n, max_sets))) << n;
+    }
   }
 }
 

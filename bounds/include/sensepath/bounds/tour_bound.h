@@ -83,6 +83,10 @@ struct TourBoundOptions {
   /// bound is given).
   int max_rounds = 2000;
   int max_cells = 3000;     ///< cells over all targets (memory: their edges, max_cells^2)
+  /// Sensing sets bounded at most: beyond, a spread subset of this many (a path that senses
+  /// every target senses the subset's, so its bound holds; tour_bound.cc), since the relaxed
+  /// tour's programme over more sets runs out of states after a few refinements.
+  int max_sets = 10;
   /// States of one relaxed tour search; a search stopped there still gives a valid bound.
   int64_t max_states = 2000000;
   EdgeBoundOptions edge;

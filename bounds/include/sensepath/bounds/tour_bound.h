@@ -6,7 +6,8 @@
 //
 // Why it is a lower bound. Let P be any path that senses every target and S_i target i's
 // sensing set in configuration space. Targets the start already senses are dropped (a
-// relaxation). Every other target is first sensed where P enters S_i from outside, on the
+// relaxation), and so are all but a spread subset of max_sets targets when there are more (P
+// senses the subset's too; what follows is then said of the subset). Every other target is first sensed where P enters S_i from outside, on the
 // boundary of S_i: for a footprint, with the target on an edge it can cross inward (in the body
 // frame the target moves at (-1 + u b_y, -u b_x) for turn rate |u| <= 1/rho, so an edge whose
 // outward normal n has -n_x >= max |n x b| / rho over the edge, the thesis rectangle's rear
@@ -44,8 +45,8 @@
 // With an upper bound U, the length of a path that senses every target, the bound is
 // min(relaxed optimum, U), and with a given start cells are also dropped when every relaxed
 // tour through them is at least U (the dynamic programme's least cost of reaching the cell plus
-// an admissible, consistent completion: each unvisited set entered by its least edge from the
-// last set or another unvisited one). Valid: take an
+// an admissible, consistent completion: the least path over the unvisited sets by the least
+// edges between sets, entered by the cell's least edge into one of them). Valid: take an
 // optimal path P and the cells holding its entries. If all are kept, the relaxed optimum is at
 // most |P|; if one was dropped, |P| is at least its relaxed tour, at least U >= |P|, so U = |P|.
 // Either way the bound is at most |P|; it never decreases, since dropping cells only removes

@@ -90,7 +90,8 @@ struct Piece {
 
 class Relaxation {
  public:
-  Relaxation(const Scenario& s, const TourBoundOptions& o) : scenario_(s), options_(o) {
+  Relaxation(const Scenario& s, const TourBoundOptions& o, double memory_bytes)
+      : scenario_(s), options_(o), memory_bytes_(memory_bytes) {
     rho_ = s.vehicle.turn_radius;
     for (size_t i = 0; i < s.targets.size(); ++i) {
       if (!s.free_start && SensedAt(s, i, s.start)) continue;  // the start senses it
@@ -162,10 +163,19 @@ class Relaxation {
     computed_ = n;
   }
 
+  // Bytes of the edge tables for `pieces` pieces (every piece ever made keeps its row).
+  static double EdgeBytes(int pieces) {
+    return static_cast<double>(pieces) * pieces * (sizeof(double) + sizeof(char));
+  }
+  // Whether `more` bytes beside the edge tables still fit in the memory limit.
+  bool Fits(double more) const { return EdgeBytes(total_pieces()) + more <= memory_bytes_; }
+
+  enum class SplitResult { kSplit, kMaxCells, kMemory };
   // Splits a piece in two along its widest parameter, appending the children to `children`;
-  // returns false when the cap on cells is reached.
-  bool Split(int index, std::vector<int>* children) {
-    if (live_cells() + 1 > options_.max_cells) return false;
+  // refuses at the cap on cells or when the children's edges would not fit in memory.
+  SplitResult Split(int index, std::vector<int>* children) {
+    if (live_cells() + 1 > options_.max_cells) return SplitResult::kMaxCells;
+    if (EdgeBytes(total_pieces() + 2) > memory_bytes_) return SplitResult::kMemory;
     const Piece parent = pieces_[index];
     const SensingSet& set = sets_[parent.set];
     // Split the parameter that widens the cell more: a beta interval w moves a disk cell's
@@ -199,7 +209,7 @@ class Relaxation {
     }
     pieces_[index].alive = false;
     for (const Piece& c : {a, b}) children->push_back(AddPiece(c));
-    return true;
+    return SplitResult::kSplit;
   }
 
   // Edges are first bounded by the interval bound alone; those on a relaxed optimum are then
@@ -299,6 +309,7 @@ class Relaxation {
     double lower = 0.0;
     bool complete = false;   // the search finished (lower is the relaxed optimum)
     bool stopped_by_time = false;
+    bool stopped_by_memory = false;
     std::vector<int> pieces;  // the relaxed optimum's (or best partial) pieces, start excluded
     // With a given start, the next shortest relaxed tours that end elsewhere (a few, each below
     // the upper bound): their loose edges are tightened with the optimum's.
@@ -451,6 +462,7 @@ class Relaxation {
 
   const Scenario& scenario_;
   const TourBoundOptions& options_;
+  double memory_bytes_;
   double rho_ = 1.0;
   double cap_ = kInf;
   std::vector<SensingSet> sets_;
@@ -723,7 +735,11 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
     for (int k = 1; k < m; ++k)
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
-  if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates)
+  // The programme's arrays: costs per (mask, cell), two per (mask, set), the dense edge matrix.
+  const double dp_bytes = sizeof(double) * (static_cast<double>(live_cells()) * std::ldexp(1.0, m) +
+                                            2.0 * m * std::ldexp(1.0, m) +
+                                            static_cast<double>(live_cells()) * live_cells());
+  if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates && Fits(dp_bytes))
     return SolveByDp(members, in_min, in_start, first_set, deadline, upper, guess);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);
 
@@ -789,9 +805,13 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
       std::reverse(sol.pieces.begin(), sol.pieces.end());
       return sol;
     }
-    if (static_cast<int64_t>(nodes.size()) >= options_.max_states ||
+    // A node, its queue entry, and its hash entry (key, value and the bucket's pointers).
+    constexpr double kNodeBytes = sizeof(Node) + sizeof(int) + sizeof(Key) + sizeof(double) + 2 * sizeof(void*);
+    const bool out_of_memory = !Fits(kNodeBytes * static_cast<double>(nodes.size()));
+    if (static_cast<int64_t>(nodes.size()) >= options_.max_states || out_of_memory ||
         ((++pops & 1023) == 0 && Clock::now() > deadline)) {
       sol.stopped_by_time = Clock::now() > deadline;
+      sol.stopped_by_memory = out_of_memory;
       sol.lower = node.f;  // no completion of any open node is shorter
       for (int k = id; k >= 0; k = nodes[k].parent)
         if (pieces_[nodes[k].piece].set >= 0) sol.pieces.push_back(nodes[k].piece);
@@ -824,7 +844,7 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
 }  // namespace
 
 TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options,
-                         double upper_bound, double time_limit_s) {
+                         double upper_bound, double time_limit_s, double memory_limit_mb) {
   TourBound out;
   out.upper_bound = upper_bound;
   const auto t0 = Clock::now();
@@ -845,6 +865,11 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     out.message = "bound: time limit must be positive";
     return out;
   }
+  if (!(memory_limit_mb >= 0.0) || !std::isfinite(memory_limit_mb)) {
+    out.status = PlanStatus::kInvalidInput;
+    out.message = "bound: memory limit must be non-negative";
+    return out;
+  }
   if (scenario.targets.size() > 63) {
     out.status = PlanStatus::kInvalidInput;
     out.message = "bound: at most 63 targets";
@@ -855,7 +880,8 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
                                        std::chrono::duration<double>(time_limit_s))
                             : Clock::time_point::max();
   const auto elapsed = [&t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  Relaxation relax(scenario, options);
+  const double memory_mb = memory_limit_mb > 0.0 ? memory_limit_mb : DefaultMemoryLimitMb();
+  Relaxation relax(scenario, options, memory_mb * 1024.0 * 1024.0);
   const double gap_target = 1.0 + options.gap_tolerance;
   for (;;) {
     upper_bound = out.upper_bound;
@@ -882,8 +908,8 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       break;
     }
     if (!sol.complete) {
-      out.status = PlanStatus::kNodeLimit;
-      out.message = "bound: max_states reached";
+      out.status = sol.stopped_by_memory ? PlanStatus::kMemoryLimit : PlanStatus::kNodeLimit;
+      out.message = sol.stopped_by_memory ? "bound: memory limit reached" : "bound: max_states reached";
       break;
     }
     if (sol.lower >= relax.cap()) {
@@ -921,7 +947,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       out.upper_path = std::move(path);
       out.progress.push_back({elapsed(), out.lower_bound, out.upper_bound});
     }
-    bool split = true;
+    Relaxation::SplitResult split = Relaxation::SplitResult::kSplit;
     for (size_t k = 0; k < stages.size(); ++k) {
       auto& stage = stages[k];
       // An open path's last cell has one edge, into it: when that edge is already the least
@@ -930,10 +956,16 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
           relax.Exact(sol.pieces[k - 1], sol.pieces[k]))
         continue;
       std::vector<int> children;
-      split = relax.Split(stage.front(), &children) && split;
+      if (const auto r = relax.Split(stage.front(), &children); r != Relaxation::SplitResult::kSplit)
+        split = r;
       if (!children.empty()) stage = children;
     }
-    if (!split) {
+    if (split == Relaxation::SplitResult::kMemory) {
+      out.status = PlanStatus::kMemoryLimit;
+      out.message = "bound: memory limit reached";
+      break;
+    }
+    if (split == Relaxation::SplitResult::kMaxCells) {
       out.status = PlanStatus::kNodeLimit;
       out.message = "bound: max_cells reached";
       break;

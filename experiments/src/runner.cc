@@ -186,7 +186,8 @@ void RunBounds(const ExperimentConfig& c, ResultsDb& db, const RunnerOptions& o,
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const bounds::TourBound b = bounds::TourLowerBound(s, c.bound.tour, row.upper_bound, limit);
+    const bounds::TourBound b = bounds::TourLowerBound(s, c.bound.tour, row.upper_bound, limit,
+                                                       EffectiveMemoryLimitMb(c, o.jobs));
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.bound_key = spec.key;
     row.experiment = c.name;

@@ -342,6 +342,24 @@ TEST(TourBound, ManyRegionsInARowNeverAboveTheStraightPath) {
   }
 }
 
+TEST(TourBound, StopsAtItsMemoryLimitKeepingAValidBound) {
+  // A limit of a few kilobytes of edge tables: the bound must stop by memory, not by rounds or
+  // time, and what it has reached must still lie below one without that limit.
+  // The same refinement without the limit runs a few rounds further (it never decreases).
+  const Scenario s = experiments::DemoScenario();
+  TourBoundOptions o;
+  const TourBound tight = TourLowerBound(s, o, std::numeric_limits<double>::infinity(), 20.0, 0.05);
+  o.max_rounds = tight.rounds + 4;
+  const TourBound roomy = TourLowerBound(s, o, std::numeric_limits<double>::infinity(), 20.0);
+  EXPECT_EQ(tight.status, PlanStatus::kMemoryLimit) << tight.message;
+  EXPECT_EQ(roomy.status, PlanStatus::kStepLimit) << roomy.message;
+  EXPECT_NE(tight.message.find("memory"), std::string::npos) << tight.message;
+  EXPECT_GT(tight.lower_bound, 0.0);
+  EXPECT_LE(tight.lower_bound, roomy.lower_bound * (1.0 + 1e-12));
+  EXPECT_EQ(TourLowerBound(s, o, std::numeric_limits<double>::infinity(), 1.0, -1.0).status,
+            PlanStatus::kInvalidInput);
+}
+
 TEST(TourBound, BadInputIsInvalidInput) {
   Scenario s = experiments::DemoScenario();
   s.vehicle.turn_radius = -1.0;

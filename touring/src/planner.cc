@@ -753,7 +753,8 @@ void TouringPlanner::AddBound(const Scenario& scenario, const PlanOptions& optio
     return;
   }
   const bounds::TourBound b =
-      bounds::TourLowerBound(scenario, bounds::TourBoundOptions{}, upper, std::min(options_.bound_time_s, left));
+      bounds::TourLowerBound(scenario, bounds::TourBoundOptions{}, upper, std::min(options_.bound_time_s, left),
+                             options.memory_limit_mb);
   const bool has = b.status != PlanStatus::kInvalidInput;
   d["lower_bound"] = has ? NumberOrNull(b.lower_bound) : nlohmann::json(nullptr);
   d["gap"] = has ? NumberOrNull(bounds::RelativeGap(upper, b.lower_bound)) : nlohmann::json(nullptr);

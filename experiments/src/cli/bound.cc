@@ -71,7 +71,7 @@ Command AddBoundCommand(CLI::App& parent) {
             }
             const double remaining =
                 std::isfinite(limit) ? std::max(1e-3, limit - plan.stats.wall_s) : limit;
-            const bounds::TourBound b = bounds::TourLowerBound(scenario, options, upper, remaining);
+            const bounds::TourBound b = bounds::TourLowerBound(scenario, options, upper, remaining, po.memory_limit_mb);
             if (b.status == PlanStatus::kInvalidInput) throw InputError(b.message);
             const double rt = scenario.vehicle.turn_radius;
             // The bound's own path may be shorter than the planner's (TourBound::upper_path).

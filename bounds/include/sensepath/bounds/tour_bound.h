@@ -100,7 +100,8 @@ struct ProgressPoint {
 struct TourBound {
   /// kOk: the gap closed to gap_tolerance (or the start senses every target); otherwise the
   /// limit that stopped it: kTimeLimit, kStepLimit (rounds, or the free-start cap reached),
-  /// kNodeLimit (cells or search states); kInvalidInput with `message` for bad input.
+  /// kNodeLimit (cells or search states), kMemoryLimit (the edge tables or a relaxed search
+  /// would outgrow the memory limit); kInvalidInput with `message` for bad input.
   PlanStatus status = PlanStatus::kOk;
   std::string message;
   double lower_bound = 0.0;
@@ -118,10 +119,13 @@ struct TourBound {
 /// Lower bound for `scenario`, refined until the gap to `upper_bound` closes, `time_limit_s`
 /// passes, or a limit of `options` is reached. `upper_bound` must be the length of a path that
 /// senses every target (or infinity): the bound never exceeds it, and cells that cannot hold a
-/// shorter path are dropped (header). Never throws.
+/// shorter path are dropped (header). Its edge tables and relaxed searches stay within
+/// `memory_limit_mb` (0: DefaultMemoryLimitMb(), as for a plan); the bound reached so far is kept.
+/// Never throws.
 TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& options = {},
                          double upper_bound = std::numeric_limits<double>::infinity(),
-                         double time_limit_s = std::numeric_limits<double>::infinity());
+                         double time_limit_s = std::numeric_limits<double>::infinity(),
+                         double memory_limit_mb = 0.0);
 
 /// upper / lower - 1, how far a path of length `upper` lies above the bound `lower`: 0 when both
 /// are 0 (the start senses every target); NaN when `upper` is not finite or only `lower` is 0.

@@ -3,5 +3,5 @@
 # neighbourhood search over orders and samples, and resampling around the incumbent.
 sensepath_add_library(touring
   SOURCES src/problem.cc src/sample_graph.cc src/planner.cc src/register.cc
-  PUBLIC_DEPS sensepath::core sensepath::dubins
-  PRIVATE_DEPS sensepath::discrete sensepath::bounds)
+  PUBLIC_DEPS sensepath::core sensepath::dubins sensepath::bounds
+  PRIVATE_DEPS sensepath::discrete)

@@ -170,6 +170,13 @@ void OptionSet::Apply(const KeyValues& kv, const std::string& context) const {
   }
 }
 
+void OptionSet::Nest(const std::string& prefix, OptionSet other) {
+  for (Entry& e : other.entries_) {
+    e.info.key = prefix + e.info.key;
+    entries_.push_back(std::move(e));
+  }
+}
+
 std::string OptionSet::Check() const {
   for (const Entry& e : entries_)
     if (std::string error = e.check(); !error.empty()) return "option " + e.info.key + ": " + error;

@@ -355,6 +355,24 @@ TEST(Touring, BoundIsBelowThePathAndTheBestPublishedTour) {
   ExpectSoundBound(d, touring->Plan(d), tours.front().upper_bound);
 }
 
+TEST(Touring, BoundOptionsReachTheBound) {
+  // bound.max_cells caps the bound's cells: the bound stops at that cap (and says so), which it
+  // never reaches with the default cap in a second.
+  KeyValues kv = kQuick;
+  kv["bound"] = "true";
+  kv["bound_time_s"] = "1";
+  const Scenario s = testing::ThesisScenarios(3, 1, 17).front();
+  const PlanResult roomy = Registry().Create("touring", kv)->Plan(s);
+  kv["bound.max_cells"] = "30";
+  const PlanResult capped = Registry().Create("touring", kv)->Plan(s);
+  ExpectSoundBound(s, capped, roomy.length);
+  EXPECT_EQ(capped.details.at("bound_status"), "node_limit") << capped.details.dump();
+  EXPECT_EQ(capped.details.at("bound_message"), "bound: max_cells reached");
+  EXPECT_NE(roomy.details.at("bound_status"), "node_limit") << roomy.details.dump();
+  kv["bound.max_cells"] = "0";
+  EXPECT_THROW(Registry().Create("touring", kv), InputError);
+}
+
 TEST(Touring, WithoutBoundTheDetailsHaveNoBoundKeys) {
   const Scenario s = testing::ThesisScenarios(3, 1, 17).front();
   const PlanResult r = Registry().Create("touring", kQuick)->Plan(s);

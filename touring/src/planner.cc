@@ -8,7 +8,6 @@
 #include <optional>
 #include <random>
 
-#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/angle.h"
 #include "sensepath/core/sense.h"
 #include "sensepath/core/unit_frame.h"
@@ -54,9 +53,12 @@ void TouringOptions::Declare(OptionSet& set) {
           "after the path, a certified lower bound with the path's length as upper bound (details: lower_bound, gap)");
   set.Add("bound_time_s", &bound_time_s, "most wall time of the bound (s; never beyond the time limit)", 1e-3,
           3600.0);
+  OptionSet bound_set;
+  bound_options.Declare(bound_set);
+  set.Nest("bound.", std::move(bound_set));
 }
 
-bool TouringOptions::IsValid(std::string* error) const { return true; }
+bool TouringOptions::IsValid(std::string* error) const { return bound_options.IsValid(error); }
 
 namespace {
 
@@ -753,7 +755,7 @@ void TouringPlanner::AddBound(const Scenario& scenario, const PlanOptions& optio
     return;
   }
   const bounds::TourBound b =
-      bounds::TourLowerBound(scenario, bounds::TourBoundOptions{}, upper, std::min(options_.bound_time_s, left),
+      bounds::TourLowerBound(scenario, options_.bound_options, upper, std::min(options_.bound_time_s, left),
                              options.memory_limit_mb);
   const bool has = b.status != PlanStatus::kInvalidInput;
   d["lower_bound"] = has ? NumberOrNull(b.lower_bound) : nlohmann::json(nullptr);

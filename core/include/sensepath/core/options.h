@@ -45,6 +45,9 @@ class OptionSet {
   /// A free string, or one of `choices` when given.
   void Add(const std::string& key, std::string* field, std::string help,
            std::vector<std::string> choices = {});
+  /// Every option of `other` (another method's, declared on fields that outlive this set) under
+  /// the key `prefix` + its own: touring's "bound." options are the bound's.
+  void Nest(const std::string& prefix, OptionSet other);
 
   /// Sets every key of `kv`. Throws InputError naming the key for an unknown key, a malformed
   /// value or one out of range; `context` (the planner name) prefixes the message.

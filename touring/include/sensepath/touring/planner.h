@@ -55,6 +55,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/options.h"
 #include "sensepath/core/planner.h"
 
@@ -108,13 +109,15 @@ struct TouringOptions {
   /// than 0.5 s on 4 scenarios in 100 (more than 1.5 s on 2), and without the seed touring took
   /// another order on one of them, 11 % longer than the tree.
   double tree_seed_time_s = 1.5;
-  /// After the path, bound every path's length from below (bounds/tour_bound.h, its default
-  /// options) with the path's length as upper bound, so a run reports how far it can be from
-  /// the optimum.
+  /// After the path, bound every path's length from below (bounds/tour_bound.h) with the
+  /// path's length as upper bound, so a run reports how far it can be from the optimum.
   bool bound = false;
   /// Most wall time of the bound (s, at least 1 ms), and never beyond the run's time limit: the bound
   /// takes what the path left, and is skipped when nothing is left.
   double bound_time_s = 10.0;
+  /// The bound's own options, declared under "bound." (bound.max_cells=..., as `sensepath
+  /// bound --opt max_cells=...`).
+  bounds::TourBoundOptions bound_options;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

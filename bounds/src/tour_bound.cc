@@ -787,10 +787,12 @@ Relaxation::Solution Relaxation::Solve(const Clock::time_point& deadline, double
     for (int k = 1; k < m; ++k)
       if (members[k].size() < members[first_set].size()) first_set = k;
   }
-  // The programme's arrays: costs per (mask, cell), two per (mask, set), the dense edge matrix.
+  // The programme's arrays: costs per (mask, cell), the completion per (mask, set), the dense
+  // edge matrix, each cell's least edge into each set.
   const double dp_bytes = sizeof(double) * (static_cast<double>(live_cells()) * std::ldexp(1.0, m) +
-                                            2.0 * m * std::ldexp(1.0, m) +
-                                            static_cast<double>(live_cells()) * live_cells());
+                                            1.0 * m * std::ldexp(1.0, m) +
+                                            static_cast<double>(live_cells()) * live_cells() +
+                                            static_cast<double>(live_cells()) * m);
   if (m <= kDpMaxSets && (static_cast<int64_t>(live_cells()) << m) <= kDpMaxStates && Fits(dp_bytes))
     return SolveByDp(members, in_min, in_start, first_set, deadline, upper, guess);
   const uint64_t full = (m >= 64) ? ~uint64_t{0} : ((uint64_t{1} << m) - 1);

@@ -57,6 +57,12 @@ constexpr size_t kRunnersUp = 8;
 // A free start's per-cell runs skip states this fraction above the best tour so far, so that
 // each run leaves its cell a bound that later rounds can skip it by.
 constexpr double kFirstMargin = 0.01;
+// Sets up to which a free start's relaxed optimum is solved again after its edges are
+// tightened, before its cells are split (TourLowerBound). On DTSPN instances at 60 s, as a
+// fraction of the reference lower bound, solving again against not: 6 regions 0.9906 / 0.9885,
+// 0.9748 / 0.9695, 0.9559 / 0.9437; 8 regions 0.9931 / 0.9928, 0.9819 / 0.9801, 0.9420 / 0.9355;
+// 10 regions 0.9933 / 0.9941, 0.9772 / 0.9793, 0.9378 / 0.9428 (turn radius 0.25, 0.5, 1).
+constexpr int kResolveMaxSets = 8;
 // A disk cell's arc is split before its beta interval until the arc moves the cell's circle
 // centres this many times less than beta does. Each edge's branch and bound splits beta
 // itself, so a relaxed tour's edges are close to their cells' least lengths with beta wide;
@@ -983,8 +989,10 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
     // A relaxed optimum through edges still at their interval bound is tightened and solved
     // again before its cells are split: tightening often lifts such a tour far above the next
     // one, and splitting its cells would refine where no short tour lies. A free start's solve
-    // runs a programme per cell of its first set, too many to repeat per tightening: there the
-    // tour is tightened and split in the same round.
+    // runs a programme per cell of its first set; up to kResolveMaxSets sets it is repeated all
+    // the same (split in the same round as they were tightened, its tours ran through edges at
+    // their interval bound, 0.6 where the cells' centres were 3.6 apart, and the bound stalled),
+    // beyond, the programme is too slow to repeat and the tour is tightened and split at once.
     const bool loose = relax.TightenAlong(stages);
     // The runners-up are only tightened: the optimum alone decides what is solved again or split.
     for (const auto& tour : sol.runners_up) {
@@ -992,7 +1000,7 @@ TourBound TourLowerBound(const Scenario& scenario, const TourBoundOptions& optio
       for (const int p : tour) other.push_back({p});
       relax.TightenAlong(other);
     }
-    if (loose && !scenario.free_start) continue;
+    if (loose && (!scenario.free_start || relax.sets() <= kResolveMaxSets)) continue;
     ++out.rounds;
     // A path through the relaxed optimum's cells: as they shrink it approaches the optimum,
     // and a shorter upper bound drops more cells.

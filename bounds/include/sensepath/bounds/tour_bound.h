@@ -30,8 +30,8 @@
 // when stopped early) is therefore a lower bound. An edge starts at the interval bound and is
 // raised by the branch and bound when a relaxed optimum (or, with a given start, one of the next
 // shortest relaxed tours) runs through it (both bound the same cell pair), so every solve gives
-// a bound; with a given start a relaxed optimum with such
-// loose edges is tightened and solved again (finitely often: each pass tightens one of
+// a bound; a relaxed optimum with such
+// loose edges (a free start's up to a few sets) is tightened and solved again (finitely often: each pass tightens one of
 // finitely many edges) before refinement splits its cells; a child cell's edges keep at least
 // their parent's bound, so the bound never decreases.
 // For a free start the relaxed tour is solved once per cell f of one set (the tour's first),

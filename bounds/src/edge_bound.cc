@@ -199,19 +199,69 @@ Polar Meet(const Polar& x, const Polar& y) {
   return p;
 }
 
-double BoxBound(const Box& box, double rho, const CircleVectors* circles) {
-  const Disk n0 = NormalDisk(box.a.lo, box.a.hi - box.a.lo);
-  const Disk n1 = NormalDisk(box.b.lo, box.b.hi - box.b.lo);
-  Polar lsl = ToPolar(CentreVector(box, rho, -1.0, 1.0, n0, n1), rho);
-  Polar rsr = ToPolar(CentreVector(box, rho, 1.0, -1.0, n0, n1), rho);
-  Polar lsr = ToPolar(CentreVector(box, rho, -1.0, -1.0, n0, n1), rho);
-  Polar rsl = ToPolar(CentreVector(box, rho, 1.0, 1.0, n0, n1), rho);
-  if (circles) {
-    lsl = Meet(lsl, ToPolar(circles->lsl, rho));
-    rsr = Meet(rsr, ToPolar(circles->rsr, rho));
-    lsr = Meet(lsr, ToPolar(circles->lsr, rho));
-    rsl = Meet(rsl, ToPolar(circles->rsl, rho));
+// A segment [a, b] thickened by r.
+struct Capsule {
+  Eigen::Vector2d a, b;
+  double r;
+};
+
+double Cross(const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x.x() * y.y() - x.y() * y.x(); }
+
+// Squared distance from the origin to the segment [a, b].
+double SegmentDistance2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double len2 = d.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp(-a.dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * d).squaredNorm();
+}
+
+// |w| and angle(w) over w = q1 - q0, q0 in capsule x, q1 in capsule y: w lies in the
+// parallelogram of the endpoint differences thickened by x.r + y.r (header, 7).
+Polar CapsuleDifference(const Capsule& x, const Capsule& y, double rho) {
+  const Eigen::Vector2d v[4] = {y.a - x.a, y.b - x.a, y.b - x.b, y.a - x.b};
+  double far2 = 0.0, near2 = kInf;
+  bool pos = false, neg = false;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d& p = v[k];
+    const Eigen::Vector2d& q = v[(k + 1) % 4];
+    far2 = std::max(far2, p.squaredNorm());
+    near2 = std::min(near2, SegmentDistance2(p, q));
+    const double c = Cross(p, q);
+    pos = pos || c > 0.0;
+    neg = neg || c < 0.0;
   }
+  const double far = std::sqrt(far2);
+  // Zero when the origin is inside (a proper parallelogram: its edges all turn one way).
+  const double near = !(pos && neg) && (pos || neg) ? 0.0 : std::sqrt(near2);
+  const double r = x.r + y.r + kRelativeSlack * (far + rho);
+  Polar p;
+  p.norm_lo = std::max(0.0, near - r);
+  p.norm_hi = far + r;
+  p.full = near <= r;
+  if (p.full) {
+    p.angle = {0.0, kTwoPi};
+    return p;
+  }
+  // A convex set that misses the origin lies in an open half-plane through it, where the sign
+  // of a cross product orders two directions (they are less than pi apart): the parallelogram's
+  // directions span those of its first and last vertex, and thickening by r turns a direction
+  // by at most asin(r / distance).
+  int first = 0, last = 0;
+  for (int k = 1; k < 4; ++k) {
+    if (Cross(v[first], v[k]) < 0.0) first = k;
+    if (Cross(v[last], v[k]) > 0.0) last = k;
+  }
+  const double lo = std::atan2(v[first].y(), v[first].x());
+  const double span = std::atan2(Cross(v[first], v[last]), v[first].dot(v[last]));
+  const double spread = std::asin(std::min(1.0, r / near));
+  p.angle = {lo - spread, lo + std::max(0.0, span) + spread};
+  return p;
+}
+
+// The least of the six words' bounds and the straight distance, given where each pair of
+// turning circles' centre vector w lies (LSL: left to left, and so on; header, 3).
+double Words(const Polar& lsl, const Polar& rsr, const Polar& lsr, const Polar& rsl, const Box& box,
+             double rho) {
   double words = SameSide(lsl, box, rho, true);
   words = std::min(words, SameSide(rsr, box, rho, false));
   words = std::min(words, Mixed(lsr, box, rho, true));
@@ -220,6 +270,28 @@ double BoxBound(const Box& box, double rho, const CircleVectors* circles) {
   words = std::min(words, ThreeTurns(lsl, box, rho, false));  // LRL: left circles as LSL
   const double euclid = std::max(0.0, box.d.c.norm() - box.d.r);
   return std::max(0.0, std::max(euclid, words) * (1.0 - 1e-12));
+}
+
+// Where w lies by the cells' own knowledge of their circle centres (header, 6 and 7), for the
+// four pairs of sides.
+struct CirclePolars {
+  Polar lsl, rsr, lsr, rsl;
+};
+
+double BoxBound(const Box& box, double rho, const CirclePolars* circles) {
+  const Disk n0 = NormalDisk(box.a.lo, box.a.hi - box.a.lo);
+  const Disk n1 = NormalDisk(box.b.lo, box.b.hi - box.b.lo);
+  Polar lsl = ToPolar(CentreVector(box, rho, -1.0, 1.0, n0, n1), rho);
+  Polar rsr = ToPolar(CentreVector(box, rho, 1.0, -1.0, n0, n1), rho);
+  Polar lsr = ToPolar(CentreVector(box, rho, -1.0, -1.0, n0, n1), rho);
+  Polar rsl = ToPolar(CentreVector(box, rho, 1.0, 1.0, n0, n1), rho);
+  if (circles) {
+    lsl = Meet(lsl, circles->lsl);
+    rsr = Meet(rsr, circles->rsr);
+    lsr = Meet(lsr, circles->lsr);
+    rsl = Meet(rsl, circles->rsl);
+  }
+  return Words(lsl, rsr, lsr, rsl, box, rho);
 }
 
 bool OwnCircles(const Cell& cell, double rho) {
@@ -243,6 +315,16 @@ CircleVectors CircleVectorsOf(const Cell& from, const Cell& to, double rho) {
   const auto [l1, r1] = CircleDisks(to, rho);
   const auto diff = [](const Disk& x, const Disk& y) { return Disk{y.c - x.c, x.r + y.r}; };
   return {diff(l0, l1), diff(r0, r1), diff(l0, r1), diff(r0, l1)};
+}
+
+// A cell's left and right circle centres as capsules: a footprint cell's own (header, 7),
+// other cells' their circle disks (segments of length 0).
+std::pair<Capsule, Capsule> CapsulesOf(const Cell& c, double rho) {
+  if (!c.footprint || !OwnCircles(c, rho)) {
+    const auto [l, r] = CircleDisks(c, rho);
+    return {{l.c, l.c, l.r}, {r.c, r.c, r.r}};
+  }
+  return {{c.left_a, c.left_b, c.left_thickness}, {c.right_a, c.right_b, c.right_thickness}};
 }
 
 Box WholeBox(const Cell& from, const Cell& to) {
@@ -280,6 +362,14 @@ Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
   c.left_radius = (half + turn * (bm - side).norm()) * widen;
   c.right_center = at(bm + side);
   c.right_radius = (half + turn * (bm + side).norm()) * widen;
+  // Each body point b -+ rho e_y turns by 2 sin(|psi - psi_m| / 2) |b -+ rho e_y| about its place
+  // at the middle heading, most at an end of the segment (|.| is convex).
+  c.left_a = at(b0 - side);
+  c.left_b = at(b1 - side);
+  c.left_thickness = turn * std::max((b0 - side).norm(), (b1 - side).norm()) * widen;
+  c.right_a = at(b0 + side);
+  c.right_b = at(b1 + side);
+  c.right_thickness = turn * std::max((b0 + side).norm(), (b1 + side).norm()) * widen;
   c.footprint = true;
   c.target = target;
   c.b0 = b0;
@@ -326,7 +416,17 @@ Cell ArcCell(const Eigen::Vector2d& t, double radius, double phi_lo, double phi_
 double IntervalLowerBound(const Cell& from, const Cell& to, double rho) {
   // Without circle disks of their own, the cells' derived ones are step 3's: nothing to meet.
   if (!OwnCircles(from, rho) && !OwnCircles(to, rho)) return BoxBound(WholeBox(from, to), rho, nullptr);
-  const CircleVectors circles = CircleVectorsOf(from, to, rho);
+  if (from.footprint || to.footprint) {
+    // A footprint's capsules (header, 7) in place of its circle disks.
+    const auto [l0, r0] = CapsulesOf(from, rho);
+    const auto [l1, r1] = CapsulesOf(to, rho);
+    const CirclePolars capsules{CapsuleDifference(l0, l1, rho), CapsuleDifference(r0, r1, rho),
+                                CapsuleDifference(l0, r1, rho), CapsuleDifference(r0, l1, rho)};
+    return BoxBound(WholeBox(from, to), rho, &capsules);
+  }
+  const CircleVectors c = CircleVectorsOf(from, to, rho);
+  const CirclePolars circles{ToPolar(c.lsl, rho), ToPolar(c.rsr, rho), ToPolar(c.lsr, rho),
+                             ToPolar(c.rsl, rho)};
   return BoxBound(WholeBox(from, to), rho, &circles);
 }
 
@@ -423,7 +523,9 @@ double EdgeLowerBound(const Cell& from, const Cell& to, double rho,
   // Lengths are invariant under translation: the search runs with `from`'s centre at the
   // origin, so that a translated problem is searched the same way.
   const auto moved = [origin = from.center](Cell c) {
-    for (Eigen::Vector2d* p : {&c.center, &c.left_center, &c.right_center, &c.target}) *p -= origin;
+    for (Eigen::Vector2d* p : {&c.center, &c.left_center, &c.right_center, &c.target, &c.left_a,
+                               &c.left_b, &c.right_a, &c.right_b})
+      *p -= origin;
     return c;
   };
   CellPair root{moved(from), moved(to)};

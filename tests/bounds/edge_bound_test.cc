@@ -50,6 +50,12 @@ std::vector<Pose> Samples(const Cell& c, int rings, int spokes, int headings) {
   return out;
 }
 
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + s * d - p).norm();
+}
+
 double SampledMinimum(const Cell& a, const Cell& b, double rho, int rings, int spokes,
                       int headings) {
   double best = std::numeric_limits<double>::infinity();
@@ -269,9 +275,22 @@ TEST(EdgeBound, FootprintCellHoldsItsPositionsAndTurningCircleCentres) {
         ASSERT_LE((q.position() - c.center).norm(), c.radius + slack) << i;
         ASSERT_LE((q.position() + rho * n - c.left_center).norm(), c.left_radius + slack) << i;
         ASSERT_LE((q.position() - rho * n - c.right_center).norm(), c.right_radius + slack) << i;
+        ASSERT_LE(DistanceToSegment(q.position() + rho * n, c.left_a, c.left_b), c.left_thickness + slack) << i;
+        ASSERT_LE(DistanceToSegment(q.position() - rho * n, c.right_a, c.right_b), c.right_thickness + slack)
+            << i;
       }
     }
   }
+}
+
+TEST(EdgeBound, FootprintCapsulesAreThinnerThanTheCircleDisksForLongNarrowCells) {
+  // A segment of 0.6 turn radii at headings 0.02 rad wide: the disks' radius is at least half
+  // the segment, the capsules' thickness only the turn of the farthest body point.
+  const double rho = 1700.0;
+  const Cell c = FootprintCell({0.0, 0.0}, {400.0, -1000.0}, {400.0, 20.0}, 0.3, 0.02, rho);
+  EXPECT_GT(c.left_radius, 500.0);
+  EXPECT_LT(c.left_thickness, 0.02 * (std::hypot(400.0, 2700.0) + 1.0));
+  EXPECT_NEAR((c.left_b - c.left_a).norm(), 1020.0, 1e-6);
 }
 
 

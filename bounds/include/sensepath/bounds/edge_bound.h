@@ -58,6 +58,20 @@
 //     arc cell (ArcCell: p = t + R u(phi), theta = phi + pi/2 + beta) is coupled the same way:
 //     n(theta) = -u(phi + beta), so p +- rho n(theta) = t + R(phi) (R e_x -+ rho u(beta)), a
 //     body point moved along a circle of radius rho by beta, turned by phi.
+//  7. A footprint cell's circle centres t - R(psi) (b -+ rho e_y), b in [b0, b1], lie within
+//     2 sin(min(w / 4, pi / 2)) max(|b0 -+ rho e_y|, |b1 -+ rho e_y|) of the segment traced at
+//     the middle heading psi_m, t - R(psi_m) ([b0, b1] -+ rho e_y), since
+//     |R(psi) x - R(psi_m) x| = 2 |sin((psi - psi_m) / 2)| |x| and |x| is convex along the
+//     segment (largest at an end): a capsule, far thinner than step 6's disk when the segment
+//     is long and the headings narrow. Between a footprint cell and another cell (whose capsule
+//     is its step-6 disk, a segment of length 0), w lies in the difference of their capsules:
+//     the parallelogram of the segments' endpoint differences thickened by the sum of their
+//     thicknesses r. Its |w| is at least the parallelogram's distance to the origin (0 inside)
+//     less r and at most its farthest vertex's norm plus r; when it misses the origin by more
+//     than r, it lies in an open half-plane through the origin, where cross products order
+//     directions, so its directions lie between those of its first and last vertex, each
+//     widened by asin(r / distance). This takes the place of step 6's disks (step 3's disk
+//     still meets it).
 // As boxes shrink the interval bounds converge to the exact lengths: a cell of zero radius and
 // zero heading widths gives the point-to-point Dubins length (dubins::DubinsShortestLength) up
 // to the 1e-9 widening.
@@ -88,6 +102,11 @@ struct Cell {
   bool footprint = false;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
   Eigen::Vector2d b0 = Eigen::Vector2d::Zero(), b1 = Eigen::Vector2d::Zero();
+  /// Also set by FootprintCell (header, 7): the left and right circle centres lie within
+  /// `left_thickness` of the segment [left_a, left_b] (likewise right).
+  Eigen::Vector2d left_a = Eigen::Vector2d::Zero(), left_b = Eigen::Vector2d::Zero();
+  Eigen::Vector2d right_a = Eigen::Vector2d::Zero(), right_b = Eigen::Vector2d::Zero();
+  double left_thickness = 0.0, right_thickness = 0.0;
   /// Set by ArcCell, whose arguments these are (with `target` the disk's centre): the branch
   /// and bound then splits the arc angles and the beta interval.
   bool arc = false;
@@ -103,7 +122,8 @@ struct Cell {
 ///                             <= |b1 - b0| / 2 + 2 sin(min(w / 4, pi / 2)) |b_m|,
 /// the position disk. Its turning circles' centres p +- rho n(psi) = t - R(psi) (b -+ rho e_y)
 /// (n(psi) = R(psi) e_y) obey the same bound with every body point moved by -+ rho e_y: the
-/// circle disks (header, 6) for turn radius `rho`. Radii are widened by 1e-12 relative.
+/// circle disks (header, 6) for turn radius `rho`, and the thinner capsules of step 7. Radii are
+/// widened by 1e-12 relative.
 Cell FootprintCell(const Eigen::Vector2d& target, const Eigen::Vector2d& b0,
                    const Eigen::Vector2d& b1, double heading_lo, double heading_width,
                    double rho);

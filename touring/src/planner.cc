@@ -43,6 +43,12 @@ void TouringOptions::Declare(OptionSet& set) {
           10000);
   set.Add("wide_min_targets", &wide_min_targets,
           "elite_routes and restarts apply only with at least this many targets", 0, 1000000);
+  set.Add("kick_patience", &kick_patience,
+          "kicks of the refined route's iterated local search in a row without gain before it ends (0 = none)", 0,
+          1000000);
+  set.Add("kick_remove", &kick_remove, "most visits a kick takes out and puts back (at least 2)", 2, 1000);
+  set.Add("kick_time_share", &kick_time_share,
+          "kicks end once they have taken this share of the time the plan took before them", 0.0, 100.0);
   set.Add("min_step_rad", &min_step_rad, "refinement ends when its heading step is below this", 1e-12, 1.0);
   set.Add("tolerance", &tolerance, "a round improving the length by less (relative) ends the plan", 0.0, 1.0);
   set.Add("max_rounds", &max_rounds, "rounds of search and refinement", 1, 1000);
@@ -449,6 +455,90 @@ Refined Reorder(const Problem& problem, const SampleGraph& graph, Refined out, i
       }
     }
     if (out.time_up || !moved) return out;
+  }
+}
+
+// The visits a route flies to (not those sensed in passing), in order.
+std::vector<Sample> Kept(const std::vector<Sample>& visits) {
+  std::vector<Sample> kept;
+  for (const Sample& v : visits)
+    if (!v.passing) kept.push_back(v);
+  return kept;
+}
+
+// A kick of the iterated local search on the refined route (destroy and repair): the `count`
+// visits nearest a random one (by position) are taken out, and every target no leg of the rest
+// senses in passing goes back, one at a time in a random order, into the slot and at the
+// sample of its cluster (the graph's) where it adds least; a target sensed in passing whose leg
+// the kick broke goes back the same way. Reorder moves one run at a time and keeps only what
+// gains, so a better order that lies several moves away through longer ones is out of its
+// reach; a kick jumps there, and Reorder then descends from it. Nullopt when fewer than two
+// visits would stay.
+std::optional<std::vector<Sample>> Kick(const Problem& problem, const SampleGraph& graph,
+                                        const std::vector<Sample>& visits, int count, std::mt19937_64& rng) {
+  const bool free = problem.ends() == Ends::kFreeStart, closed = problem.ends() == Ends::kClosed;
+  auto d = [&](const Pose& a, const Pose& b) { return dubins::DubinsShortestLength(a, b, problem.rho()); };
+  std::vector<Sample> route = Kept(visits);
+  std::vector<int> pending;
+  for (const Sample& v : visits)
+    if (v.passing) pending.push_back(v.target);
+  std::vector<int> movable;
+  for (int k = 0; k < static_cast<int>(route.size()); ++k)
+    if (!route[k].at_start) movable.push_back(k);
+  if (static_cast<int>(route.size()) - count < 2 || static_cast<int>(movable.size()) < count) return std::nullopt;
+  const Pose& centre = route[movable[std::uniform_int_distribution<size_t>(0, movable.size() - 1)(rng)]].pose;
+  auto far = [&](int k) { return std::hypot(route[k].pose.x - centre.x, route[k].pose.y - centre.y); };
+  std::partial_sort(movable.begin(), movable.begin() + count, movable.end(),
+                    [&](int a, int b) { return far(a) < far(b); });
+  std::vector<int> out(movable.begin(), movable.begin() + count);
+  std::sort(out.rbegin(), out.rend());
+  for (int k : out) {
+    pending.push_back(route[k].target);
+    route.erase(route.begin() + k);
+  }
+  std::shuffle(pending.begin(), pending.end(), rng);
+  // Into the slot and at the sample where target t adds least: slots of a loop lie between
+  // route[j] and route[j + 1]; otherwise before route[j] (j = size: at the end).
+  auto insert = [&](int t) {
+    const int r = static_cast<int>(route.size());
+    double least = std::numeric_limits<double>::infinity();
+    int slot = -1, pick = -1;
+    for (int j = 0; j < (free ? r : r + 1); ++j) {
+      const Pose a = free ? route[j].pose : j == 0 ? problem.start() : route[j - 1].pose;
+      const std::optional<Pose> b = free    ? std::optional<Pose>(route[(j + 1) % r].pose)
+                                    : j < r ? std::optional<Pose>(route[j].pose)
+                                    : closed ? std::optional<Pose>(problem.start())
+                                             : std::nullopt;
+      const double direct = b ? d(a, *b) : 0.0;
+      for (int s : graph.cluster(t)) {
+        if (graph.sample(s).at_start) continue;
+        const Pose& q = graph.sample(s).pose;
+        const double added = d(a, q) + (b ? d(q, *b) : 0.0) - direct;
+        if (added < least) least = added, slot = j, pick = s;
+      }
+    }
+    if (pick < 0) return false;
+    Sample v = graph.sample(pick);
+    v.passing = false;
+    route.insert(route.begin() + (free ? slot + 1 : slot), v);
+    return true;
+  };
+  // Targets a leg of the route so far senses stay sensed in passing, while their leg lasts.
+  std::vector<int> passed;
+  for (int t : pending) {
+    if (WithPassed(problem, route, {t})) passed.push_back(t);
+    else if (!insert(t)) return std::nullopt;
+  }
+  for (;;) {
+    std::optional<std::vector<Sample>> placed = WithPassed(problem, route, passed);
+    if (placed) return placed;
+    // An insertion broke the leg of one: it is inserted too (the first alone unsensed, else
+    // the first, so that the loop ends).
+    auto lost = std::find_if(passed.begin(), passed.end(), [&](int t) { return !WithPassed(problem, route, {t}); });
+    if (lost == passed.end()) lost = passed.begin();
+    const int t = *lost;
+    passed.erase(lost);
+    if (!insert(t)) return std::nullopt;
   }
 }
 
@@ -964,7 +1054,31 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     best.length = graph.Length(best.samples);
   }
 
-  if (!flies(visits)) visits = flown;
+  if (!flies(visits)) visits = flown, length = RouteLength(problem, Kept(flown));
+  // The iterated local search on the refined route: kicks (Kick), each refined and reordered.
+  int64_t kicks = 0, kick_gains = 0;
+  if (wide && options_.kick_patience > 0 && !time_up && !memory_up) {
+    const double began = budget.elapsed_s(), share = options_.kick_time_share * began;
+    std::uniform_int_distribution<int> count(2, options_.kick_remove);
+    for (int idle = 0; idle < options_.kick_patience && budget.elapsed_s() - began < share; ++idle) {
+      if (budget.TimeUpNow()) {
+        time_up = true;
+        break;
+      }
+      const std::optional<std::vector<Sample>> kicked = Kick(problem, graph, visits, count(rng), rng);
+      if (!kicked) break;
+      ++kicks;
+      Refined r = improve(*kicked, RouteLength(problem, Kept(*kicked)));
+      time_up = r.time_up;
+      if (r.length < length && flies(r.visits)) {
+        if (length - r.length > options_.tolerance * length) idle = -1, ++kick_gains;
+        visits = std::move(r.visits);
+        length = r.length;
+        budget.MarkBest();
+      }
+      if (time_up) break;
+    }
+  }
   result.path = frame.FromUnit(FlyRoute(problem, visits));
   result.status = time_up     ? PlanStatus::kTimeLimit
                   : memory_up ? PlanStatus::kMemoryLimit
@@ -989,6 +1103,8 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
                     {"refinement_steps", refinement_steps},
                     {"lns_iterations", lns.iterations},
                     {"reorder_moves", reorder_moves},
+                    {"kicks", kicks},
+                    {"kick_gains", kick_gains},
                     {"tree_seed_length", NumberOrNull(seed_length * frame.unit())},
                     {"order", order},
                     {"configurations", configurations}};

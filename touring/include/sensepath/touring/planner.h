@@ -96,6 +96,15 @@ struct TouringOptions {
   /// regions). On 8 thesis targets they changed nothing. At 25 regions they take the mean
   /// below the published tours (README, DTSPN).
   int wide_min_targets = 21;
+  /// Once the rounds end (from `wide_min_targets` targets on), an iterated local search on the
+  /// refined route: each kick takes out 2 to `kick_remove` visits near one another and puts
+  /// them back where they add least, then refines and reorders (as after a search); the
+  /// result is kept if it is shorter and flies. Kicks end after `kick_patience` in a row gain
+  /// less than `tolerance` (0 = no kicks), or once they have taken `kick_time_share` of the
+  /// time the plan took before them.
+  int kick_patience = 30;
+  int kick_remove = 6;
+  double kick_time_share = 0.4;
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

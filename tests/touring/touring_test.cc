@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sensepath/core/angle.h"
@@ -106,6 +107,44 @@ TEST(Touring, ReorderingTheRefinedRouteNeverLengthensIt) {
     moves += a.details.value("reorder_moves", int64_t{0});
   }
   EXPECT_GT(moves, 0);
+}
+
+// The kicks of the iterated local search come after the rounds, which draw the same random
+// numbers with or without them, and a kicked route is taken only when it is shorter and flies:
+// so touring with kicks is never longer than without, every target still sensed, and the kicks
+// do run (here from the first target on, the search's next orders and restarts off). Closed
+// tours with a free start, and open paths where Pass and Polish take part in each kick's
+// refinement.
+TEST(Touring, KicksNeverLengthenTheRefinedRoute) {
+  const KeyValues one = {{"headings", "8"}, {"positions", "8"}, {"elite_routes", "0"}, {"restarts", "0"},
+                         {"wide_min_targets", "0"}, {"kick_patience", "4"}, {"kick_time_share", "100"}};
+  KeyValues off = one;
+  off["kick_patience"] = "0";
+  const auto with = Registry().Create("touring", one), without = Registry().Create("touring", off);
+  std::vector<Scenario> cases = testing::ThesisScenarios(8, 3, 400);
+  for (const testing::DtspnTour& t : testing::ReadDtspnTours()) cases.push_back(testing::DtspnScenario(t));
+  int64_t kicks = 0;
+  for (const Scenario& s : cases) {
+    const PlanResult a = with->Plan(s), b = without->Plan(s);
+    ExpectValid(s, a);
+    ExpectValid(s, b);
+    EXPECT_LE(a.length, b.length * (1.0 + 1e-12)) << s.id;
+    EXPECT_EQ(b.details.value("kicks", int64_t{-1}), 0) << s.id;
+    kicks += a.details.value("kicks", int64_t{0});
+  }
+  EXPECT_GE(kicks, 4 * static_cast<int64_t>(cases.size()));
+}
+
+TEST(Touring, RefusesKickOptionsOutOfRange) {
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"kick_remove", "1"}, {"kick_patience", "-1"}, {"kick_time_share", "-0.5"}, {"kick_time_share", "nan"}}) {
+    try {
+      Registry().Create("touring", {{key, value}});
+      ADD_FAILURE() << key << "=" << value << " was taken";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Touring, NeverLongerThanTheExactTreeSearchAt300Feet) {

@@ -472,8 +472,8 @@ std::vector<Sample> Kept(const std::vector<Sample>& visits) {
 // sample of its cluster (the graph's) where it adds least; a target sensed in passing whose leg
 // the kick broke goes back the same way. Reorder moves one run at a time and keeps only what
 // gains, so a better order that lies several moves away through longer ones is out of its
-// reach; a kick jumps there, and Reorder then descends from it. Nullopt when fewer than two
-// visits would stay.
+// reach; a kick jumps there, and Reorder then descends from it. At least two visits stay;
+// nullopt when none can be taken out.
 std::optional<std::vector<Sample>> Kick(const Problem& problem, const SampleGraph& graph,
                                         const std::vector<Sample>& visits, int count, std::mt19937_64& rng) {
   const bool free = problem.ends() == Ends::kFreeStart, closed = problem.ends() == Ends::kClosed;
@@ -485,7 +485,8 @@ std::optional<std::vector<Sample>> Kick(const Problem& problem, const SampleGrap
   std::vector<int> movable;
   for (int k = 0; k < static_cast<int>(route.size()); ++k)
     if (!route[k].at_start) movable.push_back(k);
-  if (static_cast<int>(route.size()) - count < 2 || static_cast<int>(movable.size()) < count) return std::nullopt;
+  count = std::min({count, static_cast<int>(route.size()) - 2, static_cast<int>(movable.size())});
+  if (count < 1) return std::nullopt;
   const Pose& centre = route[movable[std::uniform_int_distribution<size_t>(0, movable.size() - 1)(rng)]].pose;
   auto far = [&](int k) { return std::hypot(route[k].pose.x - centre.x, route[k].pose.y - centre.y); };
   std::partial_sort(movable.begin(), movable.begin() + count, movable.end(),

@@ -30,9 +30,13 @@
 // targets on, where the search's own route is not enough). The refined visits join the samples,
 // with the configurations at which a turn or a turn and a straight leaving each visit first
 // senses the next targets (and, from
-// the start, every target: Problem::Probe), and the search runs again; the
-// planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
-// time limit with the best route so far (status time_limit).
+// the start, every target: Problem::Probe), and the search runs again, until a round shortens
+// the route by less than `tolerance`. From `wide_min_targets` targets on, an iterated local
+// search then kicks the refined route (a few nearby visits taken out and put back where they
+// add least, then refined and reordered; kept when shorter), since Reorder's single moves
+// cannot leave an order whose better neighbours lie several moves away. The planner ends
+// (status ok) when `kick_patience` kicks in a row gain nothing or they took `kick_time_share`
+// of the time before them, or at the time limit with the best route so far (status time_limit).
 //
 // Open paths first take the exact discrete tree search (discrete/optimal.h, at the run's
 // step, sensing at the nodes and then along the steps in the time left, the shorter) as a seed: where its path first senses each target is a sensing configuration, and the
@@ -43,7 +47,7 @@
 //
 // details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
 // the graph at the end), "rounds", "refinement_steps", "lns_iterations", "reorder_moves" (moves
-// Reorder took), "tree_seed_length" (the seed's
+// Reorder took), "kicks" and "kick_gains" (kicks made, and those that gained), "tree_seed_length" (the seed's
 // route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 // With `bound`, also the certified lower bound of bounds/tour_bound.h with the path's length as

@@ -59,6 +59,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sensepath/bounds/tour_bound.h"
 #include "sensepath/core/options.h"
 #include "sensepath/core/planner.h"
 
@@ -93,7 +94,7 @@ struct TouringOptions {
   /// route, each with its own random draws, refined and reordered; the shortest route that
   /// flies is kept (none when the exact programme serves).
   int restarts = 2;
-  /// `elite_routes` and `restarts` apply only to problems of at least this many targets. On
+  /// `elite_routes`, `restarts` and the kicks apply only to problems of at least this many targets. On
   /// the DTSPN instances of 6 to 20 regions the search's own route, refined and reordered, is
   /// within 0.03 % of the best published tours on average for every n at 1.2 s mean or less;
   /// both together gained at most 0.02 % there, at ten times the time (14 s mean at 18
@@ -121,13 +122,15 @@ struct TouringOptions {
   /// than 0.5 s on 4 scenarios in 100 (more than 1.5 s on 2), and without the seed touring took
   /// another order on one of them, 11 % longer than the tree.
   double tree_seed_time_s = 1.5;
-  /// After the path, bound every path's length from below (bounds/tour_bound.h, its default
-  /// options) with the path's length as upper bound, so a run reports how far it can be from
-  /// the optimum.
+  /// After the path, bound every path's length from below (bounds/tour_bound.h) with the
+  /// path's length as upper bound, so a run reports how far it can be from the optimum.
   bool bound = false;
   /// Most wall time of the bound (s, at least 1 ms), and never beyond the run's time limit: the bound
   /// takes what the path left, and is skipped when nothing is left.
   double bound_time_s = 10.0;
+  /// The bound's own options, declared under "bound." (bound.max_cells=..., as `sensepath
+  /// bound --opt max_cells=...`).
+  bounds::TourBoundOptions bound_options;
 
   void Declare(OptionSet& set);
   bool IsValid(std::string* error) const;

@@ -47,7 +47,7 @@
 //
 // details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
 // the graph at the end), "rounds", "refinement_steps", "lns_iterations", "reorder_moves" (moves
-// Reorder took), "kicks" and "kick_gains" (kicks made, and those that gained), "tree_seed_length" (the seed's
+// Reorder took), "kicks" and "kick_gains" (kicks made, and those that gained more than `tolerance`), "tree_seed_length" (the seed's
 // route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 // With `bound`, also the certified lower bound of bounds/tour_bound.h with the path's length as

@@ -30,9 +30,13 @@
 // targets on, where the search's own route is not enough). The refined visits join the samples,
 // with the configurations at which a turn or a turn and a straight leaving each visit first
 // senses the next targets (and, from
-// the start, every target: Problem::Probe), and the search runs again; the
-// planner ends (status ok) when a round shortens the route by less than `tolerance`, or at the
-// time limit with the best route so far (status time_limit).
+// the start, every target: Problem::Probe), and the search runs again, until a round shortens
+// the route by less than `tolerance`. From `wide_min_targets` targets on, an iterated local
+// search then kicks the refined route (a few nearby visits taken out and put back where they
+// add least, then refined and reordered; kept when shorter), since Reorder's single moves
+// cannot leave an order whose better neighbours lie several moves away. The planner ends
+// (status ok) when `kick_patience` kicks in a row gain nothing or they took `kick_time_share`
+// of the time before them, or at the time limit with the best route so far (status time_limit).
 //
 // Open paths first take the exact discrete tree search (discrete/optimal.h, at the run's
 // step, sensing at the nodes and then along the steps in the time left, the shorter) as a seed: where its path first senses each target is a sensing configuration, and the
@@ -43,7 +47,7 @@
 //
 // details: "method" (exact | lns: the first round's search), "headings" and "positions" sampled per set, "samples" (in
 // the graph at the end), "rounds", "refinement_steps", "lns_iterations", "reorder_moves" (moves
-// Reorder took), "tree_seed_length" (the seed's
+// Reorder took), "kicks" and "kick_gains" (kicks made, and those that gained more than `tolerance`), "tree_seed_length" (the seed's
 // route, when there is one), "order" and
 // "configurations" (the sensing configuration [x, y, heading] of each visit, in order).
 // With `bound`, also the certified lower bound of bounds/tour_bound.h with the path's length as
@@ -90,13 +94,22 @@ struct TouringOptions {
   /// route, each with its own random draws, refined and reordered; the shortest route that
   /// flies is kept (none when the exact programme serves).
   int restarts = 2;
-  /// `elite_routes` and `restarts` apply only to problems of at least this many targets. On
+  /// `elite_routes`, `restarts` and the kicks apply only to problems of at least this many targets. On
   /// the DTSPN instances of 6 to 20 regions the search's own route, refined and reordered, is
   /// within 0.03 % of the best published tours on average for every n at 1.2 s mean or less;
   /// both together gained at most 0.02 % there, at ten times the time (14 s mean at 18
   /// regions). On 8 thesis targets they changed nothing. At 25 regions they take the mean
   /// below the published tours (README, DTSPN).
   int wide_min_targets = 21;
+  /// Once the rounds end (from `wide_min_targets` targets on), an iterated local search on the
+  /// refined route: each kick takes out 2 to `kick_remove` visits near one another and puts
+  /// them back where they add least, then refines and reorders (as after a search); the
+  /// result is kept if it is shorter and flies. Kicks end after `kick_patience` in a row gain
+  /// less than `tolerance` (0 = no kicks), or once they have taken `kick_time_share` of the
+  /// time the plan took before them.
+  int kick_patience = 30;
+  int kick_remove = 6;
+  double kick_time_share = 0.4;
   double min_step_rad = 1e-7;  ///< refinement ends when the heading step falls below this
   double tolerance = 1e-6;     ///< a round improving the length by less (relative) ends the plan
   int max_rounds = 20;         ///< rounds of search + refinement (status evaluation_limit beyond)

@@ -1032,9 +1032,7 @@ PlanResult TouringPlanner::DoPlan(const Scenario& scenario, const PlanOptions& o
     // The refined visits join the samples, so the next search sees the route exactly and may
     // reorder it, with what probes from each visit sense of the next three targets.
     // Not the points sensed in passing: the legs through them are the search's to find.
-    std::vector<Sample> added, probed;
-    for (const Sample& v : visits)
-      if (!v.passing) added.push_back(v);
+    std::vector<Sample> added = Kept(visits), probed;
     const int kept = static_cast<int>(added.size());
     for (int k = 0; k < n; ++k) {
       std::vector<int> next;
